@@ -7,7 +7,7 @@ sph_config sph_config_default(void)
 {
     sph_config c;
     c.dx = 0.02;
-    c.coefh = 1.0;
+    c.coefh = 1.4;
     c.kernel = SPH_KERNEL_WENDLAND;
     c.rho0 = 1000.0;
     c.g = 9.81;
@@ -26,7 +26,7 @@ sph_config sph_config_default(void)
     c.filter_period = 30;
     c.dt_mode = SPH_DT_FIXED;
     c.dt = 5e-5;
-    c.cfl = 0.2;
+    c.cfl = 0.15;
     c.cfl_max = 0.4;
     c.xmin = 0.0;
     c.xmax = 1.0;
@@ -39,6 +39,14 @@ sph_config sph_config_default(void)
 }
 
 double sph_config_h(const sph_config *cfg) { return cfg->coefh * sqrt(2.0) * cfg->dx; }
+
+int sph_config_wall_layers(const sph_config *cfg)
+{
+    /* layer m lies (m + 1) dx from the first fluid layer; 1e-9 keeps a layer
+     * exactly at 2h (where the kernel vanishes) out */
+    const int n = (int)floor(2.0 * cfg->coefh * sqrt(2.0) - 1e-9);
+    return n < 2 ? 2 : n;
+}
 
 double sph_config_c0(const sph_config *cfg)
 {

@@ -8,6 +8,8 @@
 
 #include "sph/sph.h"
 
+#define PI 3.14159265358979323846
+
 /* Deterministic pseudo-random numbers in [0, 1) (64-bit LCG). */
 static inline double test_rand(unsigned long long *state)
 {
@@ -46,24 +48,25 @@ static inline void buf_free(test_buf *b)
     memset(b, 0, sizeof *b);
 }
 
-/* Two layers of boundary particles behind the segment from (x0, z0) to
- * (x1, z1), on the side opposite to the unit normal (nx, nz) that points
- * into the fluid: the first dx/2 behind the surface, the second dx further
- * and shifted by dx/2 along it, so that an axis-aligned wall continues the
- * fluid lattice. */
+/* `layers` layers of boundary particles behind the segment from (x0, z0)
+ * to (x1, z1), on the side opposite to the unit normal (nx, nz) that points
+ * into the fluid: the first dx/2 behind the surface, each next one dx
+ * further and the odd ones shifted by dx/2 along it, so that an axis-aligned
+ * wall continues the fluid lattice. */
 static inline void buf_wall(test_buf *b, double x0, double z0, double x1, double z1,
-                            double nx, double nz, double dx, int kind, int body)
+                            double nx, double nz, double dx, int layers, int kind,
+                            int body)
 {
     const double len = hypot(x1 - x0, z1 - z0);
     const double tx = (x1 - x0) / len, tz = (z1 - z0) / len;
     const long m = (long)floor(len / dx + 1e-9);
     long i;
-    for (i = 0; i <= m; ++i) {
-        const double s = i * dx;
-        buf_push(b, x0 + s * tx - 0.5 * dx * nx, z0 + s * tz - 0.5 * dx * nz, kind, body);
-        buf_push(b, x0 + (s + 0.5 * dx) * tx - 1.5 * dx * nx,
-                 z0 + (s + 0.5 * dx) * tz - 1.5 * dx * nz, kind, body);
-    }
+    int l;
+    for (l = 0; l < layers; ++l)
+        for (i = 0; i <= m; ++i) {
+            const double s = (i + 0.5 * (l % 2)) * dx, d = (l + 0.5) * dx;
+            buf_push(b, x0 + s * tx - d * nx, z0 + s * tz - d * nz, kind, body);
+        }
 }
 
 /* Fluid lattice (i + 1/2) dx filling [x0, x1] x [z0, z1]. */
@@ -87,14 +90,16 @@ static inline sph_sim *make_tank(sph_config *cfg, double length, double depth,
     test_buf b = {0};
     sph_sim *sim = NULL;
     const double dx = cfg->dx;
+    const int nl = sph_config_wall_layers(cfg);
     cfg->depth = depth;
-    cfg->xmin = -4.0 * dx;
-    cfg->xmax = length + 4.0 * dx;
-    cfg->zmin = -4.0 * dx;
+    cfg->xmin = -(nl + 3.0) * dx;
+    cfg->xmax = length + (nl + 3.0) * dx;
+    cfg->zmin = -(nl + 3.0) * dx;
     cfg->zmax = wall_h + 0.5 * depth;
-    buf_wall(&b, -1.5 * dx, 0.0, length + 1.5 * dx, 0.0, 0.0, 1.0, dx, SPH_BOUNDARY, -1);
-    buf_wall(&b, 0.0, 0.5 * dx, 0.0, wall_h, 1.0, 0.0, dx, SPH_BOUNDARY, -1);
-    buf_wall(&b, length, 0.5 * dx, length, wall_h, -1.0, 0.0, dx, SPH_BOUNDARY, -1);
+    buf_wall(&b, -(nl + 0.5) * dx, 0.0, length + (nl + 0.5) * dx, 0.0, 0.0, 1.0, dx, nl,
+             SPH_BOUNDARY, -1);
+    buf_wall(&b, 0.0, 0.5 * dx, 0.0, wall_h, 1.0, 0.0, dx, nl, SPH_BOUNDARY, -1);
+    buf_wall(&b, length, 0.5 * dx, length, wall_h, -1.0, 0.0, dx, nl, SPH_BOUNDARY, -1);
     buf_fluid(&b, 0.0, 0.0, length, depth, dx);
     if (sph_sim_create(&sim, cfg) == SPH_OK &&
         sph_sim_add_particles(sim, b.n, b.x, b.z, NULL, NULL, NULL, NULL, b.kind, NULL) ==

@@ -4,7 +4,6 @@
 
 #include "helpers.h"
 
-#define PI 3.14159265358979323846
 
 static sph_sim *paddle(int flap, sph_motion *m)
 {
@@ -18,8 +17,9 @@ static sph_sim *paddle(int flap, sph_motion *m)
     cfg.xmax = 1.0;
     cfg.zmin = -0.2;
     cfg.zmax = 0.6;
-    buf_wall(&b, -0.3, 0.0, 0.9, 0.0, 0.0, 1.0, cfg.dx, SPH_BOUNDARY, -1);
-    buf_wall(&b, 0.0, cfg.dx, 0.0, 0.35, 1.0, 0.0, cfg.dx, SPH_MOVING, 0);
+    const int nl = sph_config_wall_layers(&cfg);
+    buf_wall(&b, -0.3, 0.0, 0.9, 0.0, 0.0, 1.0, cfg.dx, nl, SPH_BOUNDARY, -1);
+    buf_wall(&b, 0.0, cfg.dx, 0.0, 0.35, 1.0, 0.0, cfg.dx, nl, SPH_MOVING, 0);
     buf_fluid(&b, 0.0, 0.0, 0.9, 0.2, cfg.dx);
     cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
     cr_assert(sph_sim_add_body(sim, 0.0, flap ? 0.0 : 0.2, NULL) == SPH_OK, "body");
@@ -36,6 +36,8 @@ Test(bodies, piston_follows_its_law)
 {
     sph_motion m = {SPH_MOTION_PISTON, 0.015, 2.0 * PI / 0.8, 0.0, 0.5};
     sph_sim *sim = paddle(0, &m);
+    const sph_config cfg = sph_config_default();
+    const int layers = sph_config_wall_layers(&cfg);
     sph_body_state st;
     sph_particles v;
     double t, expect, xmin = 1e9;
@@ -50,8 +52,9 @@ Test(bodies, piston_follows_its_law)
     for (i = 0; i < v.n; ++i)
         if (v.kind[i] == SPH_MOVING && v.x[i] < xmin)
             xmin = v.x[i];
-    /* the second layer started at x = -1.5 dx; it moved by exactly X */
-    cr_assert(fabs(xmin - (-0.03 + expect)) < 1e-12, "paddle particles at %.15g", xmin);
+    /* the last layer started at x = -(layers - 1/2) dx; it moved by exactly X */
+    cr_assert(fabs(xmin - (-(layers - 0.5) * 0.02 + expect)) < 1e-12,
+              "paddle particles at %.15g", xmin);
     sph_sim_free(sim);
 }
 

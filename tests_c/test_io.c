@@ -26,9 +26,10 @@ static sph_sim *paddle_tank(void)
     cfg.xmax = 1.0;
     cfg.zmin = -0.1;
     cfg.zmax = 0.5;
-    buf_wall(&b, -0.15, 0.0, 0.9 + dx, 0.0, 0.0, 1.0, dx, SPH_BOUNDARY, -1);
-    buf_wall(&b, 0.9, dx, 0.9, 0.35, -1.0, 0.0, dx, SPH_BOUNDARY, -1);
-    buf_wall(&b, 0.0, dx, 0.0, 0.35, 1.0, 0.0, dx, SPH_MOVING, 0);
+    const int nl = sph_config_wall_layers(&cfg);
+    buf_wall(&b, -0.15, 0.0, 0.9 + dx, 0.0, 0.0, 1.0, dx, nl, SPH_BOUNDARY, -1);
+    buf_wall(&b, 0.9, dx, 0.9, 0.35, -1.0, 0.0, dx, nl, SPH_BOUNDARY, -1);
+    buf_wall(&b, 0.0, dx, 0.0, 0.35, 1.0, 0.0, dx, nl, SPH_MOVING, 0);
     buf_fluid(&b, 0.0, 0.0, 0.9, depth, dx);
     cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
     cr_assert(sph_sim_add_body(sim, 0.0, 0.0, &body) == SPH_OK && body == 0, "body");

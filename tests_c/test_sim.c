@@ -129,8 +129,14 @@ Test(sim, views_share_memory_and_stats_add_up)
     sph_sim_stats(sim, &s);
     cr_assert(s.steps == 3 && s.n == s.n_fluid + s.n_boundary + s.n_moving + s.n_excluded,
               "counts add up");
-    cr_assert(s.mean_neighbors > 15 && s.mean_neighbors < 30,
-              "h = 1.3 dx gives about 21 neighbours (%.2f)", s.mean_neighbors);
+    {
+        /* pi (2h/dx)^2 lattice points lie in the support; the top rows and
+         * the particles next to the walls (whose wall neighbours are not
+         * counted) have fewer, hence the 25% below */
+        const double q = 2.0 * sph_config_h(&cfg) / cfg.dx, full = PI * q * q;
+        cr_assert(s.mean_neighbors > 0.75 * full && s.mean_neighbors < full,
+                  "%.2f neighbours for %.1f in a full support", s.mean_neighbors, full);
+    }
     cr_assert(s.max_mach >= 0.0 && s.max_mach < 0.1, "Mach %g", s.max_mach);
     sph_sim_free(sim);
 }

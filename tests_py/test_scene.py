@@ -42,6 +42,23 @@ def test_paddle_and_solid():
     assert b.paddles[0].motion()[0] == "piston"
 
 
+@pytest.mark.parametrize("coefh, layers", [(1.0, 2), (1.4, 3), (1.5, 4)])
+def test_walls_are_as_deep_as_the_kernel_reaches(coefh, layers):
+    # every wall layer within 2h of the first fluid layer: floor(2 sqrt(2) coefh)
+    s = st.Scene(dx=0.02, depth=0.2).physics(coefh=coefh)
+    s.tank(length=0.6, height=0.4)
+    s.fill()
+    b = s.build()
+    bed = b.z[(b.kind == BOUNDARY) & (b.x > 0.1) & (b.x < 0.5)]
+    assert np.allclose(np.unique(np.round(bed, 6)), -0.02 * (np.arange(layers)[::-1] + 0.5))
+
+
+def test_too_shallow_walls_are_refused():
+    s = st.Scene(dx=0.02, depth=0.2, wall_layers=2).physics(coefh=1.4)
+    with pytest.raises(ValueError, match="wall_layers 2 is too few for coefh 1.4"):
+        s.tank(length=0.6, height=0.4)
+
+
 @pytest.mark.parametrize("build, message", [
     (lambda: st.Scene(dx=-0.01, depth=0.45), "dx -0.01 must be"),
     (lambda: st.Scene(dx=0.02, depth=0.45).tank(length=-3.0, height=1.0), "tank length -3.0"),

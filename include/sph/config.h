@@ -40,7 +40,7 @@ typedef enum sph_dt_mode {
 typedef struct sph_config {
     /* Resolution and kernel */
     double dx;     /* initial particle spacing dx = dz [m] */
-    double coefh;  /* h = coefh * sqrt(dx^2 + dz^2); 1.0 gives h = 1.41 dx (see
+    double coefh;  /* h = coefh * sqrt(dx^2 + dz^2); 1.4 gives h = 1.98 dx (see
                     * sph_config_default for why not SPHysics' 0.92) */
     int kernel;    /* sph_kernel_type */
 
@@ -62,7 +62,9 @@ typedef struct sph_config {
 
     /* Density diffusion (delta-SPH) coefficient between fluid particles, with
      * the hydrostatic correction of Fourtakas et al. (2019); 0 switches it
-     * off (the reference paper has none), 0.1 is the usual value. */
+     * off (the reference paper has none, nor has the default). 0.1 damps the
+     * acoustic noise that the predictor-corrector amplifies at CFL 0.2, but
+     * lets breaking waves push particles through extrapolated walls. */
     double delta;
 
     /* Density filter */
@@ -102,9 +104,10 @@ typedef struct sph_config {
  * The paper does not give h. A Cartesian lattice under pressure is a
  * linearly unstable equilibrium of the SPH pressure force for most h/dx; for
  * the Wendland kernel the growth rate at h = 1.3 dx (SPHysics' coefh 0.92)
- * relaxes still water into 5% of sqrt(g H) of spurious velocity within 0.5 s,
- * while near h = 1.41 dx (coefh 1.0, DualSPHysics' 2-D default) it is almost
- * neutral and still water stays below 0.5% for 5 s (docs/numerics.md). */
+ * relaxes still water into 5% of sqrt(g H) of spurious velocity within 0.5 s;
+ * h/dx = 1.98-2.01 (and 1.375-1.395) is a stable window. Waves need the
+ * wider kernel: at h = 1.41 dx a sloshing mode loses 7.5% of its height per
+ * period whatever dx, at h = 1.98 dx (coefh 1.4) 0.7% (docs/numerics.md). */
 sph_config sph_config_default(void);
 
 /* Checks every field; on failure the message names the field and its value. */
@@ -113,6 +116,10 @@ sph_status sph_config_check(const sph_config *cfg);
 /* Derived quantities of a configuration. */
 double sph_config_h(const sph_config *cfg);  /* smoothing length h [m] */
 double sph_config_c0(const sph_config *cfg); /* speed of sound c0 [m/s] */
+/* Boundary layers (dx apart, the first dx/2 behind the surface) that a wall
+ * needs so that the kernel of the first fluid layer is not cut off:
+ * floor(2h/dx), at least 2. Fewer leave a wall that pushes the fluid. */
+int sph_config_wall_layers(const sph_config *cfg);
 double sph_config_b(const sph_config *cfg);  /* Tait constant B = c0^2 rho0 / 7 [Pa] */
 
 #endif

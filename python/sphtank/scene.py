@@ -17,7 +17,7 @@ import numpy as np
 
 from . import geometry
 from .validate import integer, number, positive
-from .sim import BOUNDARY, FLUID, MOVING, make_config
+from .sim import BOUNDARY, FLUID, MOVING, make_config, wall_layers as layers_needed
 from .wavemaker import Paddle
 
 #: Physics options of a scene and their defaults: the reference paper's model
@@ -25,9 +25,9 @@ from .wavemaker import Paddle
 #: (fixed dt 5e-5 s is the paper's; pass dt=5e-5) and extrapolated walls
 #: (boundary="dynamic" is the paper's dynamic boundary particles).
 DEFAULT_PHYSICS = {
-    "kernel": "wendland", "coefh": 1.0, "viscosity": "laminar", "alpha": 0.01,
+    "kernel": "wendland", "coefh": 1.4, "viscosity": "laminar", "alpha": 0.01,
     "nu": 1e-6, "sps": True, "xsph": False, "delta": 0.0, "filter": "mls",
-    "filter_period": 30, "dt": "cfl", "cfl": 0.2, "coefsound": 10.0,
+    "filter_period": 30, "dt": "cfl", "cfl": 0.15, "coefsound": 10.0,
     "boundary": "extrapolated",
 }
 _CHOICES = {"kernel": ("wendland", "cubic"), "viscosity": ("laminar", "artificial"),
@@ -60,10 +60,12 @@ class Built:
 
 
 class Scene:
-    def __init__(self, dx, depth, g=9.81, bed=0.0, name="scene", wall_layers=2):
+    def __init__(self, dx, depth, g=9.81, bed=0.0, name="scene", wall_layers=None):
         """dx is rounded to the nearest spacing that fits the depth a whole
         number of times, so that the lattice fills the water exactly (e.g.
-        0.008 m in 0.45 m becomes 0.45 / 56 = 0.0080357 m)."""
+        0.008 m in 0.45 m becomes 0.45 / 56 = 0.0080357 m). Walls get as many
+        boundary layers as the kernel reaches into (`wall_layers`, by default
+        from coefh: 2 at coefh 1, 4 at coefh 1.5); fewer are refused."""
         self.dx_requested = positive("dx", dx)
         self.depth = positive("depth", depth)
         if self.depth / self.dx_requested > MAX_PARTICLES:
@@ -74,7 +76,8 @@ class Scene:
         self.bed = number("bed", bed)
         self.name = str(name)
         self.level = self.bed + self.depth
-        self.wall_layers = integer("wall_layers", wall_layers, 2, 8)
+        self._wall_layers = None if wall_layers is None else \
+            integer("wall_layers", wall_layers, 2, 12)
         self._tank = None
         self._solids = []
         self._fluids = []
@@ -86,6 +89,20 @@ class Scene:
         self.domain_top = None
         self._velocity = None
         self.samplers = []
+
+    @property
+    def wall_layers(self):
+        """Boundary layers behind each wall: all that lie within the kernel
+        support 2h of the first fluid layer (libsph's sph_config_wall_layers);
+        a shallower wall cuts the kernel off and pushes the fluid."""
+        need = layers_needed(self.options["coefh"])
+        if self._wall_layers is None:
+            return need
+        if self._wall_layers < need:
+            raise ValueError(f"wall_layers {self._wall_layers} is too few for coefh "
+                             f"{self.options['coefh']:g}: the kernel reaches {need} layers "
+                             f"into the walls")
+        return self._wall_layers
 
     # --- geometry -----------------------------------------------------------
     def tank(self, length, height, x0=0.0, left_wall=True, right_wall=True):

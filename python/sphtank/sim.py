@@ -60,6 +60,13 @@ def make_config(values):
     return cfg
 
 
+def wall_layers(coefh):
+    """Boundary layers a wall needs at this coefh (sph_config_wall_layers)."""
+    cfg = lib.sph_config_default()
+    cfg.coefh = coefh
+    return lib.sph_config_wall_layers(ffi.new("sph_config *", cfg))
+
+
 class Particles:
     """Numpy views of the particle arrays (no copies): writes go straight to
     libsph. Valid until particles are added; steps re-sort the contents in
