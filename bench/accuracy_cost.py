@@ -21,17 +21,20 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results")
 
 DEPTH, HEIGHT, PERIOD = 0.45, 0.067, 1.2
-BASELINE = {"kernel": "wendland", "viscosity": "laminar", "sps": True, "filter": "mls",
-            "dt": "cfl", "coefsound": 10.0}
+BASELINE = {"kernel": "wendland", "coefh": 1.4, "viscosity": "laminar", "sps": True,
+            "delta": 0.0, "filter": "mls", "dt": "cfl", "cfl": 0.15, "coefsound": 10.0}
 OPTIONS = [  # one change at a time around the baseline
+    ("h = 1.41 dx (coefh 1.0)", {"coefh": 1.0}),
+    ("CFL 0.2", {"cfl": 0.2}),
+    ("δ-SPH 0.1", {"delta": 0.1}),
     ("cubic spline", {"kernel": "cubic"}),
     ("artificial viscosity 0.01", {"viscosity": "artificial", "alpha": 0.01, "sps": False}),
     ("laminar, no SPS", {"sps": False}),
     ("no density filter", {"filter": "none"}),
     ("Shepard filter", {"filter": "shepard"}),
-    ("fixed dt 5e-5 s", {"dt": 5e-5}),
-    ("coefsound 20", {"coefsound": 20.0}),
     ("dynamic walls (paper)", {"boundary": "dynamic"}),
+    ("coefsound 20", {"coefsound": 20.0}),
+    ("fixed dt 5e-5 s", {"dt": 5e-5}),  # last: five times the steps
 ]
 
 
