@@ -39,7 +39,7 @@ PYDEPS = numpy cffi vtk h5py matplotlib tqdm pytest mpmath setuptools wheel
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 
 .PHONY: FORCE all lib help deps test test-c test-py check-asan check-valgrind check-install \
-        install uninstall demo run-demo venv python bench study test-extremes clean
+        install uninstall demo run-demo venv python bench study test-extremes test-all clean
 
 all: lib
 
@@ -53,6 +53,7 @@ help:
 	@echo "  make test-c         C tests only"
 	@echo "  make test-py        Python tests only"
 	@echo "  make test-extremes  the whole extremes suite, slow cases included (about an hour)"
+	@echo "  make test-all       every test, slow ones included (test plus the seawall and slow extremes)"
 	@echo "  make check-asan     C tests under AddressSanitizer + UBSan"
 	@echo "  make check-valgrind C tests under valgrind --error-exitcode=1"
 	@echo "  make check-install  install to a temporary prefix and link a C program"
@@ -155,6 +156,11 @@ test-py: $(VENV)/.sphtank
 
 test-extremes: $(VENV)/.sphtank
 	$(PY) -m pytest -q -s tests_py/test_extremes.py
+
+test-all: deps
+	$(MAKE) --no-print-directory test-c
+	$(MAKE) --no-print-directory $(VENV)/.sphtank
+	$(PY) -m pytest -q tests_py
 
 test: deps
 	$(MAKE) --no-print-directory test-c test-py

@@ -9,8 +9,9 @@ particles for libsph.
     scene.gauge(1.3)
 
 Coordinates: x along the flume, z up, the bed at z = bed. The fluid sits on
-the lattice ((i + 1/2) dx, (j + 1/2) dx) from (x0, bed); walls are two layers
-of boundary particles behind each surface (geometry.layers)."""
+the lattice ((i + 1/2) dx, (j + 1/2) dx) from (x0, bed); walls are layers of
+boundary particles behind each surface, as many as the kernel reaches
+(Scene.wall_layers, geometry.layers)."""
 import math
 
 import numpy as np
