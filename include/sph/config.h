@@ -116,10 +116,10 @@ sph_status sph_config_check(const sph_config *cfg);
 /* Derived quantities of a configuration. */
 double sph_config_h(const sph_config *cfg);  /* smoothing length h [m] */
 double sph_config_c0(const sph_config *cfg); /* speed of sound c0 [m/s] */
+double sph_config_b(const sph_config *cfg);  /* Tait constant B = c0^2 rho0 / 7 [Pa] */
 /* Boundary layers (dx apart, the first dx/2 behind the surface) that a wall
  * needs so that the kernel of the first fluid layer is not cut off:
  * floor(2h/dx), at least 2. Fewer leave a wall that pushes the fluid. */
 int sph_config_wall_layers(const sph_config *cfg);
-double sph_config_b(const sph_config *cfg);  /* Tait constant B = c0^2 rho0 / 7 [Pa] */
 
 #endif

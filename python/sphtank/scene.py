@@ -22,8 +22,9 @@ from .sim import BOUNDARY, FLUID, MOVING, make_config, wall_layers as layers_nee
 from .wavemaker import Paddle
 
 #: Physics options of a scene and their defaults: the reference paper's model
-#: (Wendland, laminar + SPS, MLS every 30 steps), with a CFL time step
-#: (fixed dt 5e-5 s is the paper's; pass dt=5e-5) and extrapolated walls
+#: (Wendland, laminar + SPS, MLS every 30 steps), with h = 1.98 dx (coefh 1.4;
+#: narrower kernels damp waves, docs/numerics.md section 7), a CFL 0.15 time
+#: step (fixed dt 5e-5 s is the paper's; pass dt=5e-5) and extrapolated walls
 #: (boundary="dynamic" is the paper's dynamic boundary particles).
 DEFAULT_PHYSICS = {
     "kernel": "wendland", "coefh": 1.4, "viscosity": "laminar", "alpha": 0.01,
