@@ -20,3 +20,15 @@ def test_accuracy_study_quick():
                        capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     assert r.returncode == 0, r.stderr
     assert "Cheapest setting" in r.stdout
+
+
+def test_slosh_and_flume_decay_scripts_run():
+    env = dict(os.environ, OMP_NUM_THREADS="2")
+    r = subprocess.run([sys.executable, "bench/slosh_decay.py", "--hdx", "1.5", "--coefh", "1.4"],
+                       cwd=ROOT, capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    assert "| 1.98 (1.4) | " in r.stdout and "nan" not in r.stdout
+    r = subprocess.run([sys.executable, "bench/flume_decay.py", "--hdx", "1.2", "--periods", "1"],
+                       cwd=ROOT, capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    assert "3.0 L (x = 5.99 m): " in r.stdout and "nan" not in r.stdout
