@@ -38,6 +38,19 @@ OPTIONS = [  # one change at a time around the baseline
 ]
 
 
+def parse_options(items):
+    """OPTION=VALUE strings from the command line as physics options
+    (numbers where they parse as numbers)."""
+    out = {}
+    for item in items:
+        key, _, value = item.partition("=")
+        try:
+            out[key] = float(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
 def flume(dx, options, length, zone):
     import sphtank as st
     s = st.Scene(dx=dx, depth=DEPTH, name="study")

@@ -28,8 +28,7 @@ def main():
     import sphtank as st
     from sphtank import waves
     from sphtank.flume import arrival
-    options = {k: (float(v) if v.replace(".", "", 1).isdigit() else v)
-               for k, v in (item.split("=", 1) for item in a.set)}
+    options = study.parse_options(a.set)
     wave = st.RegularWave(study.HEIGHT, study.PERIOD)
     lam = 2.0 * math.pi / waves.wave_number(2.0 * math.pi / study.PERIOD, study.DEPTH)
     xs = [0.5 * lam, lam, 2.0 * lam, 3.0 * lam]

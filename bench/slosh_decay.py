@@ -7,9 +7,14 @@ mode's velocity field (a = 0.02 m), six periods, gauge 0.05 m from the wall.
 """
 import argparse
 import math
+import os
+import sys
 import tempfile
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from accuracy_cost import parse_options  # noqa: E402
 
 L, DEPTH, A, GAUGE = 0.6, 0.3, 0.02, 0.05
 K = math.pi / L
@@ -48,8 +53,7 @@ def main():
     ap.add_argument("--set", nargs="*", default=[], metavar="OPTION=VALUE",
                     help="other physics options, e.g. delta=0 filter=none")
     a = ap.parse_args()
-    extra = {k: (float(v) if v.replace(".", "", 1).isdigit() else v)
-             for k, v in (item.split("=", 1) for item in a.set)}
+    extra = parse_options(a.set)
     print("| h/dx (coefh) | decay per period | period error |\n|---|---|---|")
     for c in a.coefh:
         rate, err = slosh(a.hdx, coefh=c, **extra)
