@@ -1,6 +1,7 @@
 /* Density filters: MLS (paper Eq. 13-18) with Shepard fallback, and
  * Shepard. New densities go to a scratch array first so that every particle
- * filters the same old field. */
+ * filters the same old field. Particles near the free surface keep theirs
+ * (FILTER_SUPPORT_MIN). */
 #include <math.h>
 #include <string.h>
 
@@ -11,6 +12,17 @@
  * A full interior support gives about 0.03; a particle on a flat free
  * surface about 0.01; three collinear neighbours 0. */
 #define MLS_DET_MIN 1e-4
+
+/* A particle whose kernel support is less full than this (the Shepard sum
+ * sum_b V_b W_ab: 1 inside the fluid, 0.69 and 0.93 in the top two rows of a
+ * flat surface at h = 1.98 dx) keeps its density. Filtering the surface rows
+ * back to the hydrostatic value re-pressurises them, and the truncated
+ * kernel turns that pressure into a lift: still water crept up 2.3 mm in
+ * 20 s (dx 0.02 m) with MLS on every row and 11.5 mm with Shepard. Only
+ * lowering them (to keep an impact's spikes filtered) biases the surface
+ * density low under waves: the level fell 8.7 mm in 50 periods
+ * (docs/numerics.md section 9). */
+#define FILTER_SUPPORT_MIN 0.95
 
 void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
 {
@@ -49,6 +61,10 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
             m0 += mw;
             m1 += mw * dx;
             m2 += mw * dz;
+        }
+        if (a00 < FILTER_SUPPORT_MIN) {
+            out[a] = s->rho[a];
+            continue;
         }
         if (type == SPH_FILTER_MLS) {
             /* beta = A^-1 (1, 0, 0): the cofactors of A's first row / det */
