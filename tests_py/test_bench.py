@@ -22,7 +22,8 @@ def test_accuracy_study_quick():
     assert "Cheapest setting" in r.stdout
 
 
-def test_slosh_and_flume_decay_scripts_run():
+def test_numerics_scripts_run():
+    # the commands behind docs/numerics.md's tables
     env = dict(os.environ, OMP_NUM_THREADS="2")
     r = subprocess.run([sys.executable, "bench/slosh_decay.py", "--hdx", "1.5", "--coefh", "1.4"],
                        cwd=ROOT, capture_output=True, text=True, env=env)
@@ -32,3 +33,8 @@ def test_slosh_and_flume_decay_scripts_run():
                        cwd=ROOT, capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
     assert "3.0 L (x = 5.99 m): " in r.stdout and "nan" not in r.stdout
+    r = subprocess.run([sys.executable, "bench/surface_creep.py", "--dx", "0.05", "--times", "0.5",
+                        "1", "--set", "filter=none", "--set"], cwd=ROOT, capture_output=True,
+                       text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    assert "| filter=none | " in r.stdout and "| defaults | " in r.stdout and "nan" not in r.stdout
