@@ -141,13 +141,15 @@ def absorbing(tmp_path_factory):
 def test_absorbing_paddle_keeps_antinodes_steady(absorbing):
     out, res = absorbing
     top = variant_summary(out, {"absorbing", "general", "long_wave_gain"})
-    # the general paddle's resonant standing wave grows to 2.9 times 2H: its
+    # the general paddle's resonant standing wave grows to 2.7 times 2H: its
     # troughs nearly bare the bed at the antinodes and the collapsing crests
-    # drive particles through the extrapolated bed (measured 272 of 2952 by
-    # the end, none in the first 24 s; excluded and reported, README
-    # "Limits"), at Mach 0.2-0.35 depending on the CPU's rounding (a chaotic
-    # breaker); only the absorbing runs stay gentle
-    lim = {"general": dict(max_excluded=0.15, max_mach=0.4)}
+    # drive particles through the extrapolated bed (measured 346 of 2952 by
+    # the end; excluded and reported, README "Limits"), at Mach 0.47 here
+    # (0.2-0.35 on other CPUs and before the filter left the surface rows
+    # alone, docs/numerics.md section 9: a chaotic breaker); the bounds catch
+    # a blow-up (Mach > 1, most of the fluid lost). The absorbing runs stay
+    # gentle (Mach 0.025).
+    lim = {"general": dict(max_excluded=0.15, max_mach=0.6)}
     m = {v: common_files(os.path.join(out, v), **lim.get(v, {}))["metrics"]
          for v in top["variants"]}
     a, g = m["absorbing"], m["general"]

@@ -90,11 +90,13 @@ def test_resolution_runs_and_reports_its_error(hdx):
     period_err, height_err, decay = slosh(hdx)
     print(f"H/dx {hdx}: period error {period_err:+.4f}, height error {height_err:+.4f}, "
           f"decay {decay:+.4f} per period")
-    # measured PERIODS at H/dx 3, 5; 2% is a few times that and well below
-    # the 2.5% of the old h = 1.41 dx (docs/numerics.md section 7)
+    # measured -0.61%, -0.43%, -0.19%, -0.07% at H/dx 3, 5, 10, 20; 2% is a
+    # few times the coarsest and well below the 2.5% of the old h = 1.41 dx
+    # (docs/numerics.md section 7)
     assert abs(period_err) < 0.02
     assert abs(height_err) < 0.25  # includes the second-order crest/trough asymmetry
-    # measured DECAYS; h = 1.41 dx lost 7% per period at every H/dx
+    # measured +0.8%, +1.5%, +1.0%, +1.1% from the first period to the
+    # second (crest/trough asymmetry); h = 1.41 dx lost 7% per period at every H/dx
     assert decay > -0.04
 
 
@@ -151,7 +153,7 @@ def test_steep_waves_stay_stable_and_inside(steepness):
           f"Mach {r.info['max_mach']:.3f}")
     assert_healthy(r)
     assert np.all(r.column("leaked") == 0)
-    # measured Mach 0.006, 0.033 and 0.117 (the steepest wave's crest at
+    # measured Mach 0.005, 0.026 and 0.110 (the steepest wave's crest at
     # coefsound 10): the run warns exactly when it passes 0.1
     assert bool(warned) == (r.info["max_mach"] > 0.1)
     assert r.info["max_mach"] < 0.2
@@ -281,10 +283,11 @@ def mean_level(r, names, t0, t1):
 
 @slow
 def test_still_water_for_60_s():
-    # 20 particles across the depth: the level rises 1.7 mm in 60 s (5.4 mm at
-    # dx = 0.02 m): the top rows creep up under the kernel deficiency at the
-    # surface (README "Limits"). The 1 mm is missed; 2.5 mm is the
-    # measured creep with a margin, and would catch a leak or a compression.
+    # 20 particles across the depth, the bound of 1 mm. Measured
+    # -0.91 mm (+1.7 mm while the filter still re-pressurised the surface
+    # rows, docs/numerics.md section 9); what is left is the slow settling of
+    # the lattice, under 1 mm over 60 s at this resolution only (dx = 0.02 m:
+    # -1.3 mm).
     s = still_tank(dx=0.01)
     for x in (0.15, 0.3, 0.45):
         s.gauge(x)
@@ -294,7 +297,7 @@ def test_still_water_for_60_s():
     names = [f"eta_x{x:.2f}" for x in (0.15, 0.3, 0.45)]
     drift = mean_level(r, names, 55.0, 60.0) - mean_level(r, names, 1.0, 6.0)
     print(f"60 s still water: level drift {1000 * drift:+.2f} mm")
-    assert abs(drift) < 2.5e-3
+    assert abs(drift) < 1e-3
     ke = r.column("kinetic [J/m]")
     # no energy blow-up: the late kinetic energy stays below the start-up
     # transient's (measured: it decays; at CFL 0.2 it grew 1000-fold after 30 s)
@@ -311,7 +314,7 @@ def test_regular_waves_for_50_periods():
     names = [f"eta_x{0.5 * lam:.2f}", f"eta_x{lam:.2f}"]
     drift = mean_level(r, names, 45 * T, 50 * T) - mean_level(r, names, 5 * T, 10 * T)
     print(f"50 periods: level drift {1000 * drift:+.2f} mm")
-    assert abs(drift) < 2.5e-3  # measured 1.7 mm: the surface creep of the still tank
+    assert abs(drift) < 1e-3  # measured -0.39 mm (+1.7 mm before numerics section 9)
     ke = r.column("kinetic [J/m]")
     assert ke[r.t > 40 * T].mean() < 1.5 * ke[(r.t > 5 * T) & (r.t < 15 * T)].mean()
     assert np.all(r.column("leaked") == 0)
