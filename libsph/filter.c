@@ -9,8 +9,8 @@
 
 /* An MLS moment matrix whose determinant, in coordinates scaled by h and
  * relative to its zeroth moment cubed, is below this is treated as singular.
- * A full interior support gives about 0.03; a particle on a flat free
- * surface about 0.01; three collinear neighbours 0. */
+ * A full interior support gives about 0.03, particles on a line 0 (free
+ * surface particles, about 0.01, no longer get here: FILTER_SUPPORT_MIN). */
 #define MLS_DET_MIN 1e-4
 
 /* A particle whose kernel support is less full than this (the Shepard sum
