@@ -96,7 +96,7 @@ def test_resolution_runs_and_reports_its_error(hdx):
     assert abs(period_err) < 0.02
     assert abs(height_err) < 0.25  # includes the second-order crest/trough asymmetry
     # measured +0.8%, +1.5%, +1.0%, +1.1% from the first period to the
-    # second (crest/trough asymmetry); h = 1.41 dx lost 7% per period at every H/dx
+    # second; h = 1.41 dx lost 7% per period at every H/dx
     assert decay > -0.04
 
 
