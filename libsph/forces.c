@@ -5,8 +5,6 @@
 
 #include "internal.h"
 
-#define SPH_PI 3.14159265358979323846
-
 typedef void (*pass_fn)(sph_sim *, double *, double *);
 
 /* pass_CLSXD: cubic, laminar, SPS, XSPH, density diffusion (0 or 1 each) */
@@ -50,7 +48,7 @@ void sph_sim_update_pressure(sph_sim *s)
 static void extrapolate_walls(sph_sim *s)
 {
     const long n = (long)s->n_active;
-    const double h = s->h, g = s->cfg.g, rho0 = s->cfg.rho0, b_eos = s->b;
+    const double inv_h = 1.0 / s->h, g = s->cfg.g, rho0 = s->cfg.rho0, b_eos = s->b;
     const int kernel = s->cfg.kernel, floor_p = s->cfg.boundary_rho_floor;
     long a;
 #ifdef _OPENMP
@@ -66,7 +64,8 @@ static void extrapolate_walls(sph_sim *s)
         for (k = 0; k < cnt; ++k) {
             const int32_t f = nbr[k];
             const double dx = s->x[a] - s->x[f], dz = s->z[a] - s->z[f];
-            const double w = sph_kernel_w(kernel, sqrt(dx * dx + dz * dz), h);
+            /* the normalisation cancels in the ratio below */
+            const double w = sph_kernel_shape(kernel, sqrt(dx * dx + dz * dz) * inv_h);
             sw += w;
             spw += s->p[f] * w;
             srx += s->rho[f] * dx * w;

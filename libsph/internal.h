@@ -54,12 +54,35 @@ void sph_body_at(const sph_body *b, double t_now, double t, double *dx,
                  double *dz, double *angle, double *vx, double *vz,
                  double *omega);
 
+#define SPH_PI 3.14159265358979323846
+
+/* Shape of the kernel, W h^2 (0 for q >= 2), inline for the loops over
+ * pairs; sph_kernel_w is the public form. */
+static inline double sph_kernel_shape(int kernel, double q)
+{
+    if (!(q < 2.0) || q < 0.0)
+        return 0.0;
+    if (kernel == SPH_KERNEL_WENDLAND) {
+        const double t = 1.0 - 0.5 * q;
+        const double t2 = t * t;
+        return 7.0 / (4.0 * SPH_PI) * t2 * t2 * (2.0 * q + 1.0);
+    }
+    if (kernel == SPH_KERNEL_CUBIC) {
+        const double a = 10.0 / (7.0 * SPH_PI);
+        if (q < 1.0)
+            return a * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        return a * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    }
+    return 0.0;
+}
+
 struct sph_sim {
     sph_config cfg;
     double h;        /* smoothing length */
     double c0;       /* speed of sound */
     double b;        /* Tait constant */
-    double radius;   /* list radius 2h (1 + skin) */
+    double radius;   /* cell side 2h (1 + skin) */
+    double list_skin; /* skin of the current lists, <= cfg.skin (sim.c) */
 
     /* Particle store, structure of arrays; capacity cap. */
     size_t n, cap, n_active;
@@ -118,6 +141,9 @@ struct sph_sim {
 /* Re-sorts the particles by cell, drops excluded ones to the end and
  * rebuilds the neighbour lists from the current positions. */
 sph_status sph_sim_rebuild(sph_sim *sim);
+
+/* Sets the skin of the lists built from now on (0 <= skin <= cfg.skin). */
+void sph_sim_set_list_skin(sph_sim *sim, double skin);
 
 /* Pressure and the per-particle terms of the force pass, from rho. */
 void sph_sim_update_pressure(sph_sim *sim);

@@ -7,7 +7,6 @@
 
 #include "internal.h"
 
-#define SPH_PI 3.14159265358979323846
 
 #define DT_TOLERANCE 1.05 /* see the fixed-dt check in sph_sim_step */
 

@@ -8,7 +8,6 @@
 
 #include "internal.h"
 
-#define SPH_PI 3.14159265358979323846
 #define ROOT_EPSREL 1e-15
 #define ROOT_MAXITER 200
 #define SUM_MODES 2000
