@@ -226,6 +226,7 @@ static int write_run_state(hid_t f, const sph_sim *s)
              attr_write(f, "need_rebuild", H5T_NATIVE_INT, &s->need_rebuild) &&
              attr_write(f, "started", H5T_NATIVE_INT, &s->started) &&
              attr_write(f, "disp_step", H5T_NATIVE_DOUBLE, &s->disp_step) &&
+             attr_write(f, "list_skin", H5T_NATIVE_DOUBLE, &s->list_skin) &&
              attr_write(f, "dt_last", H5T_NATIVE_DOUBLE, &s->dt_last) &&
              attr_write(f, "max_mach", H5T_NATIVE_DOUBLE, &s->max_mach) &&
              attr_write(f, "max_drho", H5T_NATIVE_DOUBLE, &s->max_drho) &&
@@ -464,6 +465,14 @@ static sph_status read_into(sph_sim *s, hid_t f, const char *path, char **meta)
             *meta = NULL;
             return sph_fail(s, SPH_EIO, "%s: cannot read /meta", path);
         }
+    }
+    {
+        /* checkpoints written before lists had their own skin used cfg.skin */
+        double skin = s->cfg.skin;
+        if (H5Aexists(f, "list_skin") > 0 &&
+            !attr_read(f, "list_skin", H5T_NATIVE_DOUBLE, &skin))
+            return sph_fail(s, SPH_EIO, "%s: cannot read the list_skin attribute", path);
+        sph_sim_set_list_skin(s, skin);
     }
     if (s->need_rebuild)
         return SPH_OK;

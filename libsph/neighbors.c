@@ -10,7 +10,7 @@
 
 struct sph_neighbors {
     double xmin, zmin, xmax, zmax;
-    double radius, cs;
+    double radius, cs; /* list radius and cell side (cs >= radius) */
     long ncx, ncz;
     size_t ncells;
     size_t *cell_start; /* ncells + 1 entries, into the sorted order */
@@ -78,6 +78,11 @@ void sph_neighbors_free(sph_neighbors *nb)
 }
 
 double sph_neighbors_radius(const sph_neighbors *nb) { return nb->radius; }
+
+void sph_neighbors_set_radius(sph_neighbors *nb, double radius)
+{
+    nb->radius = radius > 0.0 && radius < nb->cs ? radius : nb->cs;
+}
 double sph_neighbors_cell_size(const sph_neighbors *nb) { return nb->cs; }
 
 void sph_neighbors_grid_size(const sph_neighbors *nb, long *ncx, long *ncz)

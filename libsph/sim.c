@@ -117,6 +117,7 @@ sph_status sph_sim_create(sph_sim **out, const sph_config *cfg)
         sph_sim_free(s);
         return st;
     }
+    sph_sim_set_list_skin(s, cfg->skin);
     s->need_rebuild = 1;
     *out = s;
     return SPH_OK;
@@ -408,6 +409,7 @@ void sph_sim_stats(const sph_sim *s, sph_stats *o)
     o->max_density_error = s->max_drho;
     o->dt_limit = s->dt_limit;
     o->rebuilds = s->rebuilds;
+    o->list_skin = s->list_skin;
     o->mean_neighbors = s->mean_neighbors;
     o->list_entries = s->n_active ? (double)sph_neighbors_total(s->nb) / (double)s->n_active
                                   : 0.0;
@@ -464,6 +466,29 @@ static void permute_int(int32_t *a, double *scratch, const int32_t *perm, size_t
         a[k] = (int32_t)scratch[k];
 }
 
+/* A rebuild (sort, permutation, lists) costs about REBUILD_COST force
+ * passes of lists with no skin: 0.7, from the 20k-particle flume, where
+ * rebuilding every step took 800 ns per particle-step against 466 for the
+ * pair loop alone. */
+#define REBUILD_COST 0.7
+
+void sph_sim_set_list_skin(sph_sim *s, double skin)
+{
+    s->list_skin = skin < s->cfg.skin ? skin : s->cfg.skin;
+    sph_neighbors_set_radius(s->nb, 2.0 * s->h * (1.0 + s->list_skin));
+}
+
+/* The skin that minimises the cost per step: lists of skin k hold (1 + k)^2
+ * times the pairs of bare lists and, with particles moving d h per step,
+ * last k / d steps, so (1 + k)^2 + REBUILD_COST d / k is least near
+ * k = sqrt(REBUILD_COST d / 2). Slow flows (waves) get thin lists rebuilt
+ * now and then; fast ones (a dam break) the configured skin. It depends on
+ * the state only, so runs stay reproducible. */
+static double best_skin(const sph_sim *s)
+{
+    return sqrt(0.5 * REBUILD_COST * s->disp_step / s->h);
+}
+
 sph_status sph_sim_rebuild(sph_sim *s)
 {
     double **st[N_STATE_ARRAYS];
@@ -494,6 +519,7 @@ sph_status sph_sim_rebuild(sph_sim *s)
             s->excluded_domain++;
         }
     s->n_active = n_inside;
+    sph_sim_set_list_skin(s, best_skin(s));
     status = sph_neighbors_build(s->nb, s->n_active, s->x, s->z, s->kind,
                                  SPH_NEIGHBORS_SOLID_FLUID);
     if (status)
@@ -516,7 +542,7 @@ sph_status sph_sim_sort(sph_sim *s)
 
 sph_status sph_sim_refresh(sph_sim *s)
 {
-    const double lim = s->h * s->cfg.skin; /* half the skin 2h * skin */
+    const double lim = s->h * s->list_skin; /* half the skin 2h * skin */
     double dmax = 0.0;
     long i;
     if (!s->need_rebuild) {

@@ -8,7 +8,7 @@
 
 static void check_against_brute_force(size_t n, double *x, double *z, int32_t *kind,
                                       double xmin, double zmin, double xmax, double zmax,
-                                      double radius, int mode)
+                                      double radius, double list_radius, int mode)
 {
     sph_neighbors *nb;
     int32_t *perm = malloc(n * sizeof *perm);
@@ -18,6 +18,11 @@ static void check_against_brute_force(size_t n, double *x, double *z, int32_t *k
     size_t i, j, n_inside, total = 0, expected_inside = 0;
     cr_assert(sph_neighbors_create(&nb, xmin, zmin, xmax, zmax, radius) == SPH_OK, "%s",
               sph_last_error());
+    sph_neighbors_set_radius(nb, list_radius);
+    cr_assert(sph_neighbors_radius(nb) == (list_radius < radius ? list_radius : radius),
+              "list radius %g for %g requested, cells %g", sph_neighbors_radius(nb),
+              list_radius, radius);
+    radius = sph_neighbors_radius(nb);
     cr_assert(sph_neighbors_sort(nb, n, x, z, kind, perm, &n_inside) == SPH_OK, "%s",
               sph_last_error());
     for (i = 0; i < n; ++i) {
@@ -104,7 +109,7 @@ Test(neighbors, equals_brute_force_all)
     static int32_t kind[NPTS];
     const double r = 0.0613;
     size_t n = make_points(x, z, kind, -0.137, 0.02, 0.611, 0.4931, r, 12345);
-    check_against_brute_force(n, x, z, kind, -0.137, 0.02, 0.611, 0.4931, r,
+    check_against_brute_force(n, x, z, kind, -0.137, 0.02, 0.611, 0.4931, r, r,
                               SPH_NEIGHBORS_ALL);
 }
 
@@ -114,8 +119,22 @@ Test(neighbors, equals_brute_force_solid_fluid)
     static int32_t kind[NPTS];
     const double r = 0.0407;
     size_t n = make_points(x, z, kind, 0.0, 0.0, 0.53, 0.29, r, 987654321);
-    check_against_brute_force(n, x, z, kind, 0.0, 0.0, 0.53, 0.29, r,
+    check_against_brute_force(n, x, z, kind, 0.0, 0.0, 0.53, 0.29, r, r,
                               SPH_NEIGHBORS_SOLID_FLUID);
+}
+
+/* Lists shorter than the cell side (the adaptive skin) and a request larger
+ * than the cells, which the cells cannot serve and which is clamped. */
+Test(neighbors, list_radius_below_the_cell_side)
+{
+    static double x[NPTS], z[NPTS];
+    static int32_t kind[NPTS];
+    const double r = 0.0613;
+    size_t n = make_points(x, z, kind, -0.137, 0.02, 0.611, 0.4931, r, 777);
+    check_against_brute_force(n, x, z, kind, -0.137, 0.02, 0.611, 0.4931, r, 0.6 * r,
+                              SPH_NEIGHBORS_SOLID_FLUID);
+    check_against_brute_force(n, x, z, kind, -0.137, 0.02, 0.611, 0.4931, r, 2.0 * r,
+                              SPH_NEIGHBORS_ALL);
 }
 
 Test(neighbors, single_cell_grid_and_bad_arguments)
@@ -125,7 +144,8 @@ Test(neighbors, single_cell_grid_and_bad_arguments)
     sph_neighbors *nb;
     /* radius larger than the domain: one cell */
     size_t n = make_points(x, z, kind, 0.0, 0.0, 0.05, 0.05, 0.2, 42);
-    check_against_brute_force(n, x, z, kind, 0.0, 0.0, 0.05, 0.05, 0.2, SPH_NEIGHBORS_ALL);
+    check_against_brute_force(n, x, z, kind, 0.0, 0.0, 0.05, 0.05, 0.2, 0.2,
+                              SPH_NEIGHBORS_ALL);
     cr_assert(sph_neighbors_create(&nb, 0, 0, 1, 1, 0.0) == SPH_EINVAL, "radius 0");
     cr_assert(strstr(sph_last_error(), "radius 0") != NULL, "message: %s", sph_last_error());
     cr_assert(sph_neighbors_create(&nb, 0, 0, -1, 1, 0.1) == SPH_EINVAL, "empty domain");

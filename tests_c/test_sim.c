@@ -140,3 +140,31 @@ Test(sim, views_share_memory_and_stats_add_up)
     cr_assert(s.max_mach >= 0.0 && s.max_mach < 0.1, "Mach %g", s.max_mach);
     sph_sim_free(sim);
 }
+
+/* The lists' skin adapts to the flow: thin for water nearly at rest, the
+ * configured largest for a fast flow (sim.c, best_skin). */
+Test(sim, list_skin_follows_the_flow_speed)
+{
+    sph_config cfg = sph_config_default();
+    sph_sim *sim = still_tank(&cfg);
+    sph_particles v;
+    sph_stats slow, fast;
+    size_t i;
+    cr_assert_not_null(sim, "%s", sph_last_error());
+    cr_assert(sph_sim_run(sim, 1e9, 20, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    sph_sim_stats(sim, &slow);
+    /* settling speeds are mm/s: sqrt(0.35 d) with d ~ 1e-4 is ~0.006 */
+    cr_assert(slow.list_skin >= 0.0 && slow.list_skin < 0.3 * cfg.skin,
+              "skin %g at rest (largest %g)", slow.list_skin, cfg.skin);
+    sph_sim_particles(sim, &v);
+    for (i = 0; i < v.n; ++i)
+        if (v.kind[i] == SPH_FLUID)
+            v.u[i] = 10.0; /* 5 m/s gives skin 0.095 (measured), 10 m/s about 0.13 */
+    cr_assert(sph_sim_run(sim, 1e9, 3, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    sph_sim_stats(sim, &fast);
+    cr_assert(fast.list_skin == cfg.skin, "skin %g at 10 m/s (largest %g)", fast.list_skin,
+              cfg.skin);
+    cr_assert(fast.rebuilds > slow.rebuilds && fast.list_entries > slow.list_entries,
+              "lists of %.1f then %.1f entries", slow.list_entries, fast.list_entries);
+    sph_sim_free(sim);
+}

@@ -80,8 +80,11 @@ typedef struct sph_config {
     /* Domain: particles that leave it are excluded from the run */
     double xmin, xmax, zmin, zmax;
 
-    /* Neighbour list skin, as a fraction of the support 2h. Lists are rebuilt
-     * when a particle has moved more than half the skin. */
+    /* Largest neighbour-list skin, as a fraction of the support 2h (the cell
+     * side is 2h (1 + skin)). At each rebuild the lists take the skin that
+     * balances list length against rebuild frequency for the current
+     * particle speeds, at most this; they are rebuilt when a particle has
+     * moved more than half of it. */
     double skin;
 
     /* Wall model (sph_boundary_model). */

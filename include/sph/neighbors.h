@@ -29,6 +29,11 @@ void sph_neighbors_free(sph_neighbors *nb);
 double sph_neighbors_radius(const sph_neighbors *nb);
 double sph_neighbors_cell_size(const sph_neighbors *nb);
 
+/* Search radius of the builds from now on: radius if it is in (0, cell
+ * side], else the cell side. Smaller lists cost less to loop over; the grid
+ * stays as created. */
+void sph_neighbors_set_radius(sph_neighbors *nb, double radius);
+
 /* Stable ordering of n points by cell: perm[k] is the index of the point
  * that goes to position k. Points outside the grid, non-finite ones and,
  * if kind is not NULL, those of kind SPH_EXCLUDED go last; *n_inside counts

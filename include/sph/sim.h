@@ -64,6 +64,7 @@ typedef struct sph_stats {
     long rebuilds;          /* neighbour-list builds */
     double mean_neighbors;  /* mean true neighbours (r < 2h) of a fluid particle, last force pass */
     double list_entries;    /* mean neighbour-list length of a particle, last build */
+    double list_skin;       /* skin of the current lists, 0 <= list_skin <= cfg.skin */
     double pairs_per_step;  /* pair interactions computed per step, last step */
     double t_neighbors, t_forces, t_integrate, t_filter, t_damping; /* wall seconds */
 } sph_stats;
