@@ -128,7 +128,7 @@ def markdown(results, info):
     lines = [f"Machine: {info['cpu']}, {info['cores']} cores. Output off. "
              "ns per particle-step is wall time; the flume includes the absorbing paddle's "
              f"Python feedback every step. Each row is the median of {info['repeat']} runs "
-             "(by ns/particle-step). \"other\" is the C work outside the timed phases "
+             "(by ns/particle-step), one per round over all rows. \"other\" is the C work outside the timed phases "
              "(pressure update, exclusion checks, speed statistics), gauges and Python.", "",
              "| scene | particles | threads | ns/particle-step | interactions/s | neighbours "
              "| forces | neighbour search | integration | filter | damping | other "
@@ -164,22 +164,24 @@ def main(argv=None):
         return 0
     sizes = args.sizes or ((1500, 3000) if args.quick else SIZES)
     info = dict(machine(), repeat=1 if args.quick else args.repeat)
+    rows = [(scene, n, threads) for scene in SCENES for n in sizes for threads in args.threads]
+    runs = {row: [] for row in rows}
+    # Rounds over all rows rather than repeats of one row: other work on the
+    # machine comes in spells of minutes, which a row's median then outvotes.
+    for k in range(info["repeat"]):
+        for scene, n, threads in rows:
+            cmd = [sys.executable, os.path.abspath(__file__), "--child", scene, str(n),
+                   str(threads), str(steps_for(n, args.quick))]
+            out = subprocess.run(cmd, check=True, capture_output=True, text=True)
+            runs[scene, n, threads].append(json.loads(out.stdout.strip().splitlines()[-1]))
+        print(f"round {k + 1} of {info['repeat']} done", flush=True)
     results = []
-    for scene in SCENES:
-        for n in sizes:
-            for threads in args.threads:
-                cmd = [sys.executable, os.path.abspath(__file__), "--child", scene, str(n),
-                       str(threads), str(steps_for(n, args.quick))]
-                runs = []
-                for _ in range(info["repeat"]):  # other work may share the cores
-                    out = subprocess.run(cmd, check=True, capture_output=True, text=True)
-                    runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
-                runs.sort(key=lambda r: r["ns_per_particle_step"])
-                r = runs[len(runs) // 2]
-                results.append(r)
-                print(f"{scene:10s} {r['particles']:7d} particles {threads} thr: "
-                      f"{r['ns_per_particle_step']:7.0f} ns/particle-step, "
-                      f"{r['peak_rss_bytes_per_particle']:5.0f} B/particle", flush=True)
+    for row in rows:
+        r = sorted(runs[row], key=lambda r: r["ns_per_particle_step"])[len(runs[row]) // 2]
+        results.append(r)
+        print(f"{row[0]:10s} {r['particles']:7d} particles {row[2]} thr: "
+              f"{r['ns_per_particle_step']:7.0f} ns/particle-step, "
+              f"{r['peak_rss_bytes_per_particle']:5.0f} B/particle", flush=True)
     if not args.quick:
         os.makedirs(RESULTS, exist_ok=True)
         with open(os.path.join(RESULTS, "bench.json"), "w") as fh:
