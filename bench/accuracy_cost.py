@@ -4,8 +4,14 @@ baseline, one option changed at a time. For each run: wave-height error at
 one and at three wavelengths from the paddle, period error, reflection
 coefficient (Mansard & Funke), wall time and ns per particle-step.
 
-    .venv/bin/python bench/accuracy_cost.py          # make study
+    .venv/bin/python bench/accuracy_cost.py          # make study, 35 min
     .venv/bin/python bench/accuracy_cost.py --quick  # smoke test, nothing written
+    .venv/bin/python bench/accuracy_cost.py --resolutions 5 7 10 15 --baseline 5
+
+The default keeps `make study` under an hour on 2 cores: resolutions H/dx
+2.5, 3.6 and 5, options at H/dx 2.5. Cost grows as (H/dx)^3 (particles times
+steps), so the issue's H/dx 5 to 15 (the third command) takes about nine
+hours: H/dx 5 took 580 s, H/dx 15 alone would take 27 times that.
 
 Writes bench/results/accuracy_cost.json, accuracy_cost.md and
 accuracy_cost.png (error against wall time)."""
@@ -103,6 +109,8 @@ def plot(rows, path):
     fig, ax = figure(1, 1, height=4.5, width=7.5)
     a = ax[0, 0]
     for r in rows:
+        if not math.isfinite(r["height_error_3L"]):
+            continue  # blew up: listed in the table only
         marker = "o" if r["group"] == "resolution" else "s"
         a.plot(r["wall_s"], 100 * abs(r["height_error_3L"]), marker,
                color="C0" if marker == "o" else "C1")
@@ -118,13 +126,20 @@ def plot(rows, path):
 
 
 def table(rows):
-    lines = ["| run | H/dx | particles | steps | wall [s] | ns/particle-step | height err 1L | "
+    from bench import machine
+    m = machine()
+    lines = [f"Machine: {m['cpu']}, {m['cores']} cores, 2 threads. Baseline: "
+             + ", ".join(f"{k} {v}" for k, v in BASELINE.items()) + ".", "",
+             "| run | H/dx | particles | steps | wall [s] | ns/particle-step | height err 1L | "
              "height err 3L | period err 3L | Kr |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        errs = [r["height_error_1L"], r["height_error_3L"], r["period_error_3L"]]
+        if all(math.isfinite(e) for e in errs):
+            cells = " | ".join(f"{e:+.1%}" for e in errs) + f" | {r['kr']:.3f}"
+        else:
+            cells = "blew up | | |"
         lines.append(f"| {r['label']} | {r['H_over_dx']:.1f} | {r['particles']} | {r['steps']} "
-                     f"| {r['wall_s']:.0f} "
-                     f"| {r['ns_per_particle_step']:.0f} | {r['height_error_1L']:+.1%} "
-                     f"| {r['height_error_3L']:+.1%} | {r['period_error_3L']:+.1%} | {r['kr']:.3f} |")
+                     f"| {r['wall_s']:.0f} | {r['ns_per_particle_step']:.0f} | {cells} |")
     for tol in (0.05, 0.02):
         ok = [r for r in rows if abs(r["height_error_3L"]) < tol and abs(r["height_error_1L"]) < tol]
         best = min(ok, key=lambda r: r["wall_s"]) if ok else None
@@ -138,9 +153,12 @@ def table(rows):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--resolutions", type=float, nargs="*", default=[3.5, 5.0, 7.0],
+    ap.add_argument("--resolutions", type=float, nargs="*", default=[2.5, 3.6, 5.0],
                     help="H/dx values")
-    ap.add_argument("--baseline", type=float, default=3.5, help="H/dx of the option runs")
+    ap.add_argument("--baseline", type=float, default=2.5, help="H/dx of the option runs")
+    ap.add_argument("--add", action="store_true",
+                    help="run only the --resolutions given and merge them into "
+                         "accuracy_cost.json (replacing rows of the same label)")
     ap.add_argument("--replot", action="store_true",
                     help="only redraw the table and plot from accuracy_cost.json")
     args = ap.parse_args(argv)
@@ -151,10 +169,15 @@ def main(argv=None):
     import sphtank as st
     st.set_threads(2)
     rows = []
+    res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
     if args.quick:
         runs = [("quick", "resolution", HEIGHT / 0.03, {})]
+    elif args.add:
+        with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
+            labels = {r[0] for r in res}
+            rows = [r for r in json.load(fh)["rows"] if r["label"] not in labels]
+        runs = res
     else:
-        res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
         # cheapest first, so that a study cut short still holds every option
         runs = [r for r in res if r[2] <= args.baseline]
         runs += [(name, "option", args.baseline, opts) for name, opts in OPTIONS]

@@ -38,3 +38,21 @@ def test_numerics_scripts_run():
                        text=True, env=env)
     assert r.returncode == 0, r.stderr
     assert "| filter=none | " in r.stdout and "| defaults | " in r.stdout and "nan" not in r.stdout
+
+
+def test_accuracy_table_picks_the_cheapest_and_flags_blow_ups():
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import accuracy_cost
+
+    def row(label, wall, e1, e3):
+        return dict(label=label, H_over_dx=2.5, particles=100, steps=10, wall_s=wall,
+                    ns_per_particle_step=300.0, height_error_1L=e1, height_error_3L=e3,
+                    period_error_3L=0.0, kr=0.01)
+    nan = float("nan")
+    t = accuracy_cost.table([row("slow", 10.0, -0.01, 0.03), row("coarse", 5.0, -0.01, 0.06),
+                             row("broken", 1.0, nan, nan), row("best", 20.0, 0.001, -0.015)])
+    lines = t.splitlines()
+    assert any(l.startswith("| broken |") and "blew up" in l for l in lines)
+    # "coarse" misses 5% at 3 L and "broken" has no error, so neither is picked
+    assert "below 5% at one and at three wavelengths: **slow** (10 s)" in t
+    assert "below 2% at one and at three wavelengths: **best** (20 s)" in t
