@@ -466,10 +466,10 @@ static void permute_int(int32_t *a, double *scratch, const int32_t *perm, size_t
         a[k] = (int32_t)scratch[k];
 }
 
-/* A rebuild (sort, permutation, lists) costs about REBUILD_COST force
- * passes of lists with no skin: 0.7, from the 20k-particle flume, where
- * rebuilding every step took 800 ns per particle-step against 466 for the
- * pair loop alone. */
+/* A rebuild (sort, permutation, lists) costs about REBUILD_COST steps on
+ * lists with no skin: 0.7, from the 20k-particle flume, where rebuilding
+ * every step took 800 ns per particle-step, against about 466 without
+ * rebuilds (511 at skin 0.02, scaled by list length 39.4 / 43.2). */
 #define REBUILD_COST 0.7
 
 void sph_sim_set_list_skin(sph_sim *s, double skin)
