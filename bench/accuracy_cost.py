@@ -104,13 +104,19 @@ def measure(dx, options, quick=False):
     return out
 
 
+def blew_up(r):
+    """A run whose gauges went NaN: kept in the table, left out of the plot."""
+    errs = (r["height_error_1L"], r["height_error_3L"], r["period_error_3L"])
+    return not all(math.isfinite(e) for e in errs)
+
+
 def plot(rows, path):
     from sphtank.plots import figure, save
     fig, ax = figure(1, 1, height=4.5, width=7.5)
     a = ax[0, 0]
     for r in rows:
-        if not math.isfinite(r["height_error_3L"]):
-            continue  # blew up: listed in the table only
+        if blew_up(r):
+            continue
         marker = "o" if r["group"] == "resolution" else "s"
         a.plot(r["wall_s"], 100 * abs(r["height_error_3L"]), marker,
                color="C0" if marker == "o" else "C1")
@@ -125,19 +131,18 @@ def plot(rows, path):
     save(fig, path)
 
 
-def table(rows):
-    from bench import machine
-    m = machine()
-    lines = [f"Machine: {m['cpu']}, {m['cores']} cores, 2 threads. Baseline: "
-             + ", ".join(f"{k} {v}" for k, v in BASELINE.items()) + ".", "",
+def table(rows, machine=None):
+    """Markdown table; machine is the one the rows were measured on."""
+    where = f"Machine: {machine['cpu']}, {machine['cores']} cores, 2 threads. " if machine else ""
+    lines = [where + "Baseline: " + ", ".join(f"{k} {v}" for k, v in BASELINE.items()) + ".", "",
              "| run | H/dx | particles | steps | wall [s] | ns/particle-step | height err 1L | "
              "height err 3L | period err 3L | Kr |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        errs = [r["height_error_1L"], r["height_error_3L"], r["period_error_3L"]]
-        if all(math.isfinite(e) for e in errs):
-            cells = " | ".join(f"{e:+.1%}" for e in errs) + f" | {r['kr']:.3f}"
-        else:
+        if blew_up(r):
             cells = "blew up | | |"
+        else:
+            errs = (r["height_error_1L"], r["height_error_3L"], r["period_error_3L"])
+            cells = " | ".join(f"{e:+.1%}" for e in errs) + f" | {r['kr']:.3f}"
         lines.append(f"| {r['label']} | {r['H_over_dx']:.1f} | {r['particles']} | {r['steps']} "
                      f"| {r['wall_s']:.0f} | {r['ns_per_particle_step']:.0f} | {cells} |")
     for tol in (0.05, 0.02):
@@ -164,18 +169,26 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.replot:
         with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
-            write(json.load(fh)["rows"])
+            saved = json.load(fh)
+        write(saved["rows"], saved.get("machine"))
         return 0
     import sphtank as st
+    from bench import machine
     st.set_threads(2)
+    here = machine()
     rows = []
     res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
     if args.quick:
         runs = [("quick", "resolution", HEIGHT / 0.03, {})]
     elif args.add:
         with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
-            labels = {r[0] for r in res}
-            rows = [r for r in json.load(fh)["rows"] if r["label"] not in labels]
+            saved = json.load(fh)
+        if saved.get("machine") != here:
+            print(f"note: adding runs from {here['cpu']} to a study from "
+                  f"{(saved.get('machine') or {}).get('cpu', 'an unrecorded machine')}",
+                  file=sys.stderr)
+        labels = {r[0] for r in res}
+        rows = [r for r in saved["rows"] if r["label"] not in labels]
         runs = res
     else:
         # cheapest first, so that a study cut short still holds every option
@@ -190,18 +203,19 @@ def main(argv=None):
               f"{r['wall_s']:7.0f} s  height {r['height_error_1L']:+.3f} / {r['height_error_3L']:+.3f} "
               f"Kr {r['kr']:.3f}", flush=True)
         if not args.quick:  # an interrupted study keeps what it measured
-            write(rows)
+            write(rows, here)
     if args.quick:
-        print(table(rows))
+        print(table(rows, here))
     return 0
 
 
-def write(rows):
+def write(rows, machine):
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, "accuracy_cost.json"), "w") as fh:
-        json.dump({"baseline": BASELINE, "rows": rows}, fh, indent=2, default=str)
+        json.dump({"machine": machine, "baseline": BASELINE, "rows": rows}, fh, indent=2,
+                  default=str)
     with open(os.path.join(RESULTS, "accuracy_cost.md"), "w") as fh:
-        fh.write(table(rows))
+        fh.write(table(rows, machine))
     plot(rows, os.path.join(RESULTS, "accuracy_cost.png"))
 
 
