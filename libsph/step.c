@@ -8,7 +8,7 @@
 #include "internal.h"
 
 
-#define DT_TOLERANCE 1.05 /* see the fixed-dt check in sph_sim_step */
+#define DT_TOLERANCE 1.05 /* see the fixed-dt check in begin_step */
 
 /* Ramp r(t) = (1 - cos(pi t / T)) / 2 on [0, T] and its derivative. */
 static void ramp(double t, double duration, double *r, double *dr)
@@ -292,10 +292,13 @@ static void sync_body_velocities(sph_sim *s)
                                &s->u[i], &s->w[i]);
 }
 
-sph_status sph_sim_step(sph_sim *s)
+/* The start of a step: the state checked and refreshed, the forces of
+ * phi^n computed and the step size chosen (*dt); fails with SPH_EDT when a
+ * fixed dt exceeds the stability limit, leaving the state as it was. */
+static sph_status begin_step(sph_sim *s, double *dt)
 {
     sph_status st;
-    double dt, limit, t0, pairs;
+    double limit, t0;
     sph_clear_error(s);
     if (s->n == 0)
         return sph_fail(s, SPH_ESTATE, "the simulation has no particles");
@@ -315,23 +318,39 @@ sph_status sph_sim_step(sph_sim *s)
     sync_body_velocities(s);
     sph_sim_update_pressure(s);
     sph_forces_pass(s);
-    pairs = s->pairs_per_step;
     s->t_forces += sph_wtime() - t0;
     limit = sph_forces_dt_limit(s);
     s->dt_limit = s->cfg.cfl_max * limit;
-    if (s->cfg.dt_mode == SPH_DT_FIXED) {
-        dt = s->cfg.dt;
-        /* the limit moves by a fraction of a percent from step to step with
-         * the signal velocity: a dt chosen at the limit must not be refused
-         * for that, a dt clearly above it must */
-        if (dt > DT_TOLERANCE * s->cfg.cfl_max * limit)
-            return sph_fail(s, SPH_EDT,
-                            "dt %g exceeds the stability limit %.3g at step %ld (cfl_max "
-                            "%g times min(sqrt(h/|a|), h/(c0 + max mu)) = %.3g)",
-                            dt, s->cfg.cfl_max * limit, s->step, s->cfg.cfl_max, limit);
-    } else {
-        dt = s->cfg.cfl * limit;
+    if (s->cfg.dt_mode != SPH_DT_FIXED) {
+        *dt = s->cfg.cfl * limit;
+        return SPH_OK;
     }
+    *dt = s->cfg.dt;
+    /* the limit moves by a fraction of a percent from step to step with the
+     * signal velocity: a dt chosen at the limit must not be refused for
+     * that, a dt clearly above it must */
+    if (*dt > DT_TOLERANCE * s->cfg.cfl_max * limit)
+        return sph_fail(s, SPH_EDT,
+                        "dt %g exceeds the stability limit %.3g at step %ld (cfl_max "
+                        "%g times min(sqrt(h/|a|), h/(c0 + max mu)) = %.3g)",
+                        *dt, s->cfg.cfl_max * limit, s->step, s->cfg.cfl_max, limit);
+    return SPH_OK;
+}
+
+sph_status sph_sim_check_dt(sph_sim *s)
+{
+    double dt;
+    return begin_step(s, &dt);
+}
+
+sph_status sph_sim_step(sph_sim *s)
+{
+    sph_status st;
+    double dt, t0, pairs;
+    st = begin_step(s, &dt);
+    if (st)
+        return st;
+    pairs = s->pairs_per_step;
     s->started = 1;
 
     /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */

@@ -194,6 +194,8 @@ Test(errors, fixed_dt_above_limit_is_refused_and_state_kept)
         rho_before[v.id[i]] = v.rho[i];
         x_before[v.id[i]] = v.x[i];
     }
+    cr_assert(sph_sim_check_dt(sim) == SPH_EDT, "dt 2e-3 refused by the check");
+    EXPECT_MSG("dt 0.002 exceeds the stability limit");
     cr_assert(sph_sim_step(sim) == SPH_EDT, "dt 2e-3 refused");
     EXPECT_MSG("dt 0.002 exceeds the stability limit");
     cr_assert(sph_sim_step_count(sim) == 0 && sph_sim_time(sim) == 0.0, "no step taken");
@@ -207,6 +209,13 @@ Test(errors, fixed_dt_above_limit_is_refused_and_state_kept)
     free(rho_before);
     free(x_before);
     free(id_before);
+    sph_sim_free(sim);
+
+    cfg.dt = 1e-4; /* below the limit of about 6e-4 at this dx */
+    sim = make_tank(&cfg, 0.6, 0.3, 0.5);
+    cr_assert_not_null(sim, "%s", sph_last_error());
+    cr_assert(sph_sim_check_dt(sim) == SPH_OK, "dt 1e-4 passes: %s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_step_count(sim) == 0 && sph_sim_time(sim) == 0.0, "the check takes no step");
     sph_sim_free(sim);
 }
 

@@ -27,6 +27,7 @@ def test_cases_lists_every_case():
     (["run", "dam_break", "--dx", "abc"], "--dx 'abc' must be a number > 0"),
     (["run", "dam_break", "--threads", "0"], "--threads 0 must be from 1 to 256"),
     (["run", "dam_break", "--t-end", "nan"], "--t-end nan must be a finite number > 0"),
+    (["run", "dam_break", "--dt", "0"], "--dt 0 must be a finite number > 0"),
     (["run", "no_such_case"], "unknown case 'no_such_case'"),
     (["run", "still_water", "--dx", "0.2"], "puts 2.2 particles across the depth"),
     (["run", "absorbing_wavemaker", "--variant", "best"], "unknown variant 'best'"),
@@ -59,3 +60,10 @@ def test_case_script_and_cli_agree(tmp_path):
     r = run(SPHTANK, "run", "--resume", str(tmp_path / "b"), "--t-end", "0.03", "--quiet")
     assert r.returncode == 0, r.stderr
     assert "resumed to t = 0.03" in r.stdout
+    # a fixed dt above the stability limit is refused before the earlier run's files
+    # are touched
+    before = {f: (tmp_path / "b" / f).read_bytes() for f in os.listdir(tmp_path / "b")}
+    r = run(SPHTANK, "run", "dam_break", "--dt", "0.01", "--out", str(tmp_path / "b"))
+    assert r.returncode == 2 and "dt 0.01 exceeds the stability limit" in r.stderr, r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert {f: (tmp_path / "b" / f).read_bytes() for f in os.listdir(tmp_path / "b")} == before

@@ -70,10 +70,30 @@ def test_sigint_checkpoints_and_resume_matches(tmp_path):
 
 
 def test_a_failing_run_keeps_its_gauge_records(tmp_path):
+    def shake(sim):
+        """From t = 0.05 s on, the fluid is set moving at +-1000 m/s, which puts
+        the fixed dt far above the stability limit at the next step."""
+        if sim.time > 0.05:
+            p = sim.particles
+            fluid = p.kind == st.sim.FLUID
+            p.u[fluid] = np.where(np.arange(fluid.sum()) % 2, 1e3, -1e3)
+        return 0.0
+
     s = paddle_scene()
-    s.physics(dt=0.01)  # far above the stability limit: refused at the first step
+    s.physics(dt=5e-5)
+    s.sampler("shake [-]", shake)
     with pytest.raises(st.SphTimeStepError, match="stability limit"):
         Runner(s.build(), str(tmp_path), T_END, progress=False).run()
     with open(tmp_path / "gauges.csv") as fh:
         lines = fh.read().splitlines()
-    assert lines[0].startswith("t [s]") and len(lines) == 2  # header and the t = 0 sample
+    t = [float(line.split(",")[0]) for line in lines[1:]]
+    # the header and every sample up to the failure, just after t = 0.05 s
+    assert lines[0].startswith("t [s]") and t[0] == 0.0 and 0.05 < t[-1] < 0.1, t
+
+
+def test_a_bad_dt_fails_before_any_file(tmp_path):
+    s = paddle_scene()
+    s.physics(dt=0.01)  # far above the stability limit from the start
+    with pytest.raises(st.SphTimeStepError, match="stability limit"):
+        Runner(s.build(), str(tmp_path / "run"), T_END, progress=False).run()
+    assert not os.path.exists(tmp_path / "run") or os.listdir(tmp_path / "run") == []

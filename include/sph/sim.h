@@ -131,6 +131,11 @@ sph_status sph_sim_sort(sph_sim *sim);
  * state (positions, velocities, fluid densities) is left as it was. */
 sph_status sph_sim_step(sph_sim *sim);
 
+/* Fails as sph_sim_step would (SPH_EDT: a fixed dt above the stability limit
+ * of the present state) without advancing: a driver calls it before writing
+ * any output, so that a bad dt leaves no files behind. */
+sph_status sph_sim_check_dt(sph_sim *sim);
+
 /* Steps until the time reaches t_end or max_steps steps were taken
  * (max_steps <= 0: no limit). *steps_done (may be NULL) counts them. */
 sph_status sph_sim_run(sph_sim *sim, double t_end, long max_steps,

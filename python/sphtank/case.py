@@ -22,7 +22,6 @@ class Case:
     variants = (None,)
     output_every = 0.5
     gauge_every = 0.02
-    paper_physics = {"dt": 5e-5}  # the paper's fixed time step
     assumptions = {}
 
     def scene(self, dx, variant, paper):
@@ -39,14 +38,15 @@ class Case:
         pass
 
     # --- running --------------------------------------------------------------
-    def build(self, dx, variant, paper):
+    def build(self, dx, variant, paper, dt=None):
+        """dt: a fixed step [s] instead of the CFL step (the paper's is 5e-5)."""
         scene = self.scene(dx, variant, paper)
-        if paper:
-            scene.physics(**self.paper_physics)
+        if dt is not None:
+            scene.physics(dt=dt)
         return scene.build()
 
     def run(self, out, dx=None, t_end=None, threads=None, paper=False, progress=True,
-            variants=None, output_every=None, max_wall=None):
+            variants=None, output_every=None, max_wall=None, dt=None):
         """Runs the case (all variants unless given) and writes run.json and
         plot.png into out; returns {variant: RunResult}. max_wall [s] limits
         the wall time of all variants together (RunInterrupted past it)."""
@@ -57,12 +57,12 @@ class Case:
         if unknown:
             raise ValueError(f"unknown variant {unknown[0]!r} of {self.name}; variants are "
                              f"{', '.join(str(v) for v in self.variants)}")
-        builds = {v: self.build(dx, v, paper) for v in names}  # all checked before running
+        builds = {v: self.build(dx, v, paper, dt) for v in names}  # all checked before running
         results = {}
         start = time.perf_counter()
         for v, built in builds.items():
             vdir = out if v is None else os.path.join(out, v)
-            meta = {"case": self.name, "variant": v, "dx": dx, "paper": paper}
+            meta = {"case": self.name, "variant": v, "dx": dx, "paper": paper, "dt": dt}
             runner = Runner(built, vdir, t_end, output_every=output_every or self.output_every,
                             gauge_every=self.gauge_every, progress=progress,
                             label=f"{self.name}{'/' + v if v else ''}", meta=meta,
@@ -75,13 +75,14 @@ class Case:
     def resume(self, run_dir, t_end=None, threads=None, progress=True, max_wall=None):
         """Continues the run whose checkpoint is in run_dir."""
         sim, meta = Runner.read_meta(run_dir)
-        v, dx, paper = meta["variant"], meta["dx"], meta["paper"]
+        v, dx, paper, dt = meta["variant"], meta["dx"], meta["paper"], meta.get("dt")
         t_end = t_end or meta["t_end"]
-        built = self.build(dx, v, paper)
+        built = self.build(dx, v, paper, dt)
         runner = Runner(built, run_dir, t_end, output_every=self.output_every,
                         gauge_every=self.gauge_every, progress=progress,
                         label=f"{self.name}{'/' + v if v else ''}",
-                        meta={k: meta[k] for k in ("case", "variant", "dx", "paper")},
+                        meta={"case": self.name, "variant": v, "dx": dx, "paper": paper,
+                              "dt": dt},
                         threads=threads, max_wall=max_wall)
         result = runner.run(resume=(sim, meta))
         self._finish_variant(result, v, dx, t_end, paper)
@@ -122,7 +123,9 @@ def case_arguments(parser):
     parser.add_argument("--t-end", type=_positive_float("--t-end"), help="simulated time [s]")
     parser.add_argument("--threads", type=_threads, help="OpenMP threads (default: all cores)")
     parser.add_argument("--paper", action="store_true",
-                        help="the paper's resolution dx = 0.008 m and fixed dt = 5e-5 s")
+                        help="the paper's resolution dx = 0.008 m")
+    parser.add_argument("--dt", type=_positive_float("--dt"), metavar="SECONDS",
+                        help="fixed time step instead of the CFL step (the paper's: 5e-5)")
     parser.add_argument("--variant", action="append", help="run only this variant (repeatable)")
     parser.add_argument("--output-every", type=_positive_float("--output-every"),
                         help="ParaView output interval [s]")

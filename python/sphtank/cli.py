@@ -1,7 +1,7 @@
 """The `sphtank` command line:
 
     sphtank run CASE [--out DIR] [--dx DX] [--t-end T] [--threads N] [--paper]
-                     [--max-wall SECONDS]
+                     [--dt SECONDS] [--max-wall SECONDS]
     sphtank run --resume DIR [--t-end T] [--threads N] [--max-wall SECONDS]
     sphtank cases
 
@@ -72,7 +72,7 @@ def run_case_command(case, args):
         results = case.run(out, dx=args.dx, t_end=args.t_end, threads=args.threads,
                            paper=args.paper, progress=not args.quiet,
                            variants=args.variant, output_every=args.output_every,
-                           max_wall=args.max_wall)
+                           max_wall=args.max_wall, dt=args.dt)
     except RunInterrupted as e:
         return _interrupted(e)
     except (ValueError, SphError, OSError) as e:

@@ -210,6 +210,8 @@ class Runner:
     def run(self, resume=None):
         """Runs (or, with resume=(sim, meta) from read_meta, continues) to t_end."""
         st = self.prepare(resume)
+        if resume is None:
+            self.sim.check_dt()  # a bad dt must fail before any file is written
         self.pv = output.ParaViewWriter(self.out_dir, st["pvd"] if st else None)
         self.rows = st["rows"] if st else []
         self.next_gauge = st["next_gauge"] if st else 0.0

@@ -176,6 +176,11 @@ class Simulation:
     def step(self):
         self._check(lib.sph_sim_step(self._h))
 
+    def check_dt(self):
+        """Raises SphTimeStepError, as step() would, if a fixed dt is above the
+        stability limit of the present state; takes no step."""
+        self._check(lib.sph_sim_check_dt(self._h))
+
     def run(self, t_end, max_steps=0):
         """Steps until time t_end (or max_steps steps); returns the steps taken."""
         done = ffi.new("long *")
