@@ -15,13 +15,15 @@
 
 /* A particle whose kernel support is less full than this (the Shepard sum
  * sum_b V_b W_ab: 1 inside the fluid, 0.69 and 0.93 in the top two rows of a
- * flat surface at h = 1.98 dx) keeps its density. Filtering the surface rows
- * back to the hydrostatic value re-pressurises them, and the truncated
- * kernel turns that pressure into a lift: still water crept up 2.3 mm in
- * 20 s (dx 0.02 m) with MLS on every row and 11.5 mm with Shepard. Only
- * lowering them (to keep an impact's spikes filtered) biases the surface
- * density low under waves: the level fell 8.7 mm in 50 periods
- * (docs/numerics.md section 9). */
+ * flat surface at h = 1.98 dx) keeps its density, unless a wall particle is
+ * in its support. Filtering the surface rows back to the hydrostatic value
+ * re-pressurises them, and the truncated kernel turns that pressure into a
+ * lift: still water crept up 2.3 mm in 20 s (dx 0.02 m) with MLS on every
+ * row and 11.5 mm with Shepard. Only lowering them (to keep an impact's
+ * spikes filtered) biases the surface density low under waves: the level
+ * fell 8.7 mm in 50 periods. Against a wall the spikes must go: unfiltered,
+ * the seawall's overtopping jet drove 164 of 3580 particles through the
+ * walls (docs/numerics.md section 9). */
 #define FILTER_SUPPORT_MIN 0.95
 
 void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
@@ -41,6 +43,7 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
         const int32_t *nbr;
         /* moments, in coordinates scaled by 1/h */
         double a00, a01, a02, a11, a12, a22, m0, m1, m2;
+        int wall = 0;
         if (s->kind[a] != SPH_FLUID)
             continue;
         nbr = sph_neighbors_list(s->nb, (size_t)a, &cnt);
@@ -61,8 +64,9 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
             m0 += mw;
             m1 += mw * dx;
             m2 += mw * dz;
+            wall |= s->kind[b] != SPH_FLUID && wab > 0.0;
         }
-        if (a00 < FILTER_SUPPORT_MIN) {
+        if (a00 < FILTER_SUPPORT_MIN && !wall) {
             out[a] = s->rho[a];
             continue;
         }
