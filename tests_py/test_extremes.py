@@ -284,10 +284,9 @@ def mean_level(r, names, t0, t1):
 @slow
 def test_still_water_for_60_s():
     # 20 particles across the depth, the bound of 1 mm. Measured
-    # -0.91 mm (+1.7 mm while the filter still re-pressurised the surface
-    # rows, docs/numerics.md section 9); what is left is the slow settling of
-    # the lattice, under 1 mm over 60 s at this resolution only (dx = 0.02 m:
-    # -1.3 mm).
+    # +0.11 mm (+1.7 mm while the filter still re-pressurised every surface
+    # row, docs/numerics.md section 9); under 1 mm over 60 s at this
+    # resolution only (dx = 0.02 m: +2.1 mm, from the rows the walls reach).
     s = still_tank(dx=0.01)
     for x in (0.15, 0.3, 0.45):
         s.gauge(x)
@@ -314,7 +313,7 @@ def test_regular_waves_for_50_periods():
     names = [f"eta_x{0.5 * lam:.2f}", f"eta_x{lam:.2f}"]
     drift = mean_level(r, names, 45 * T, 50 * T) - mean_level(r, names, 5 * T, 10 * T)
     print(f"50 periods: level drift {1000 * drift:+.2f} mm")
-    assert abs(drift) < 1e-3  # measured -0.39 mm (+1.7 mm before numerics section 9)
+    assert abs(drift) < 1e-3  # measured -0.05 mm (+1.7 mm before numerics section 9)
     ke = r.column("kinetic [J/m]")
     assert ke[r.t > 40 * T].mean() < 1.5 * ke[(r.t > 5 * T) & (r.t < 15 * T)].mean()
     assert np.all(r.column("leaked") == 0)
