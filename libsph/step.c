@@ -339,14 +339,14 @@ static sph_status begin_step(sph_sim *s, double *dt)
 
 sph_status sph_sim_check_dt(sph_sim *s)
 {
-    double dt;
+    double dt = 0.0;
     return begin_step(s, &dt);
 }
 
 sph_status sph_sim_step(sph_sim *s)
 {
     sph_status st;
-    double dt, t0, pairs;
+    double dt = 0.0, t0, pairs;
     st = begin_step(s, &dt);
     if (st)
         return st;
