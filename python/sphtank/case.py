@@ -62,10 +62,10 @@ class Case:
         start = time.perf_counter()
         for v, built in builds.items():
             vdir = out if v is None else os.path.join(out, v)
-            meta = {"case": self.name, "variant": v, "dx": dx, "paper": paper, "dt": dt}
             runner = Runner(built, vdir, t_end, output_every=output_every or self.output_every,
                             gauge_every=self.gauge_every, progress=progress,
-                            label=f"{self.name}{'/' + v if v else ''}", meta=meta,
+                            label=f"{self.name}{'/' + v if v else ''}",
+                            meta=self._meta(v, dx, paper, dt),
                             threads=threads, max_wall=_remaining(max_wall, start))
             results[v] = runner.run()
             self._finish_variant(results[v], v, dx, t_end, paper)
@@ -81,12 +81,15 @@ class Case:
         runner = Runner(built, run_dir, t_end, output_every=self.output_every,
                         gauge_every=self.gauge_every, progress=progress,
                         label=f"{self.name}{'/' + v if v else ''}",
-                        meta={"case": self.name, "variant": v, "dx": dx, "paper": paper,
-                              "dt": dt},
+                        meta=self._meta(v, dx, paper, dt),
                         threads=threads, max_wall=max_wall)
         result = runner.run(resume=(sim, meta))
         self._finish_variant(result, v, dx, t_end, paper)
         return result
+
+    def _meta(self, v, dx, paper, dt):
+        """What a checkpoint must hold to rebuild the case's scene on resume."""
+        return {"case": self.name, "variant": v, "dx": dx, "paper": paper, "dt": dt}
 
     def _info(self, dx, t_end, paper):
         return {"case": self.name, "description": self.description, "dx_m": dx,
