@@ -46,10 +46,28 @@ def cli(*args, **kw):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
 
 
-def test_sigint_checkpoints_and_resume_matches(tmp_path):
+def full_still_water(tmp_path):
+    """Runs the reference into tmp_path/full; returns the CLI arguments."""
     args = ["run", "still_water", "--t-end", "0.6", "--threads", "1"]
     full = cli(*args, "--out", str(tmp_path / "full"), "--quiet")
     assert full.wait(timeout=300) == 0, full.stderr.read()
+    return args
+
+
+def resume_matches(full, d):
+    """Resumes d by the CLI and checks it ends as the run in full, bit for bit."""
+    r = cli("run", "--resume", d, "--threads", "1", "--quiet")
+    assert r.wait(timeout=300) == 0, r.stderr.read()
+    a = by_id(st.Simulation.from_checkpoint(os.path.join(full, "checkpoint.h5"))[0])
+    b = by_id(st.Simulation.from_checkpoint(os.path.join(d, "checkpoint.h5"))[0])
+    for k in a:
+        assert np.array_equal(a[k], b[k]), k
+    with open(os.path.join(full, "gauges.csv")) as f1, open(os.path.join(d, "gauges.csv")) as f2:
+        assert f1.read() == f2.read()
+
+
+def test_sigint_checkpoints_and_resume_matches(tmp_path):
+    args = full_still_water(tmp_path)
     d = str(tmp_path / "cut")
     p = cli(*args, "--out", d)
     # the progress lines go to stderr; interrupt after the first one
@@ -59,14 +77,25 @@ def test_sigint_checkpoints_and_resume_matches(tmp_path):
     rest = p.stderr.read()
     assert p.wait(timeout=300) == 130, rest
     assert "interrupted by SIGINT" in rest and "--resume" in rest
-    r = cli("run", "--resume", d, "--threads", "1", "--quiet")
-    assert r.wait(timeout=300) == 0, r.stderr.read()
-    a = by_id(st.Simulation.from_checkpoint(str(tmp_path / "full" / "checkpoint.h5"))[0])
-    b = by_id(st.Simulation.from_checkpoint(os.path.join(d, "checkpoint.h5"))[0])
-    for k in a:
-        assert np.array_equal(a[k], b[k]), k
-    with open(tmp_path / "full" / "gauges.csv") as f1, open(os.path.join(d, "gauges.csv")) as f2:
-        assert f1.read() == f2.read()
+    resume_matches(str(tmp_path / "full"), d)
+
+
+def test_a_killed_run_resumes_from_its_periodic_checkpoint(tmp_path):
+    args = full_still_water(tmp_path)
+    d = str(tmp_path / "cut")
+    p = cli(*args, "--out", d, "--checkpoint-every", "0.1")
+    # progress lines come every 0.06 s of simulated time; SIGKILL (no chance
+    # to write anything) once the run is past the second checkpoint
+    while True:
+        line = p.stderr.readline()
+        assert line, p.wait()
+        if "t =" in line and float(line.split("t = ")[1].split(" ")[0]) > 0.2:
+            break
+    p.kill()
+    p.wait(timeout=60)
+    sim, _ = Runner.read_meta(d)
+    assert 0.1 <= sim.time < 0.6
+    resume_matches(str(tmp_path / "full"), d)
 
 
 def test_a_failing_run_keeps_its_gauge_records(tmp_path):
@@ -83,12 +112,16 @@ def test_a_failing_run_keeps_its_gauge_records(tmp_path):
     s.physics(dt=5e-5)
     s.sampler("shake [-]", shake)
     with pytest.raises(st.SphTimeStepError, match="stability limit"):
-        Runner(s.build(), str(tmp_path), T_END, progress=False).run()
+        Runner(s.build(), str(tmp_path), T_END, progress=False, checkpoint_every=0.02).run()
     with open(tmp_path / "gauges.csv") as fh:
         lines = fh.read().splitlines()
     t = [float(line.split(",")[0]) for line in lines[1:]]
     # the header and every sample up to the failure, just after t = 0.05 s
     assert lines[0].startswith("t [s]") and t[0] == 0.0 and 0.05 < t[-1] < 0.1, t
+    # the last periodic checkpoint, at most one interval before the last
+    # record, is the state to restart from
+    sim, _ = Runner.read_meta(str(tmp_path))
+    assert t[-1] - 0.02 < sim.time <= t[-1] + 1e-9, (sim.time, t[-1])
 
 
 def test_a_bad_dt_fails_before_any_file(tmp_path):

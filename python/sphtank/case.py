@@ -1,12 +1,13 @@
 """Cases: a scene, how long to run it, and what to measure. A case with
 variants runs each into DIR/<variant>/ and compares them at the top level."""
 import argparse
+import json
 import os
 import sys
 import time
 
 from . import output
-from .runner import Runner
+from .runner import SUMMARY, Runner, RunResult
 
 
 class Case:
@@ -46,10 +47,14 @@ class Case:
         return scene.build()
 
     def run(self, out, dx=None, t_end=None, threads=None, paper=False, progress=True,
-            variants=None, output_every=None, max_wall=None, dt=None):
+            variants=None, output_every=None, max_wall=None, dt=None, checkpoint_every=None):
         """Runs the case (all variants unless given) and writes run.json and
-        plot.png into out; returns {variant: RunResult}. max_wall [s] limits
-        the wall time of all variants together (RunInterrupted past it)."""
+        plot.png into out; returns {variant: RunResult}. The top level also
+        compares the variants finished earlier in out with the same dx,
+        duration and step, so variants can run one at a time. max_wall [s]
+        limits the wall time of all variants together (RunInterrupted past
+        it); checkpoint_every [s of simulated time] keeps a checkpoint that a
+        killed run can resume from."""
         dx = dx or (self.paper_dx if paper else self.coarse_dx)
         t_end = t_end or ((self.paper_t_end or self.t_end) if paper else self.t_end)
         names = variants or self.variants
@@ -66,14 +71,17 @@ class Case:
                             gauge_every=self.gauge_every, progress=progress,
                             label=f"{self.name}{'/' + v if v else ''}",
                             meta=self._meta(v, dx, paper, dt),
-                            threads=threads, max_wall=_remaining(max_wall, start))
+                            threads=threads, max_wall=_remaining(max_wall, start),
+                            checkpoint_every=checkpoint_every)
             results[v] = runner.run()
             self._finish_variant(results[v], v, dx, t_end, paper)
-        self._finish(out, results, dx, t_end, paper)
+        self._finish(out, self._with_finished(out, results), dx, t_end, paper)
         return results
 
-    def resume(self, run_dir, t_end=None, threads=None, progress=True, max_wall=None):
-        """Continues the run whose checkpoint is in run_dir."""
+    def resume(self, run_dir, t_end=None, threads=None, progress=True, max_wall=None,
+               checkpoint_every=None):
+        """Continues the run whose checkpoint is in run_dir (a variant's
+        folder also updates the comparison one level up)."""
         sim, meta = Runner.read_meta(run_dir)
         v, dx, paper, dt = meta["variant"], meta["dx"], meta["paper"], meta.get("dt")
         t_end = t_end or meta["t_end"]
@@ -82,9 +90,12 @@ class Case:
                         gauge_every=self.gauge_every, progress=progress,
                         label=f"{self.name}{'/' + v if v else ''}",
                         meta=self._meta(v, dx, paper, dt),
-                        threads=threads, max_wall=max_wall)
+                        threads=threads, max_wall=max_wall, checkpoint_every=checkpoint_every)
         result = runner.run(resume=(sim, meta))
         self._finish_variant(result, v, dx, t_end, paper)
+        if v is not None:
+            top = os.path.dirname(os.path.abspath(run_dir))
+            self._finish(top, self._with_finished(top, {v: result}), dx, t_end, paper)
         return result
 
     def _meta(self, v, dx, paper, dt):
@@ -97,9 +108,23 @@ class Case:
 
     def _finish_variant(self, result, v, dx, t_end, paper):
         result.metrics = self.metrics(result, v)
-        data = dict(self._info(dx, t_end, paper), variant=v, **result.info,
-                    metrics=result.metrics)
-        output.write_json(os.path.join(result.out_dir, "run.json"), data)
+        result.summary = dict(self._info(dx, t_end, paper), variant=v, **result.info,
+                              metrics=result.metrics)
+        output.write_json(os.path.join(result.out_dir, SUMMARY), result.summary)
+
+    def _with_finished(self, out, results):
+        """results plus the other variants finished in out/<variant>/ whose
+        run.json has the same dx, duration and time step, in variant order."""
+        ref = _signature(next(iter(results.values())).summary)
+        merged = {}
+        for v in self.variants:
+            if v in results:
+                merged[v] = results[v]
+            elif v is not None:
+                r = _load_finished(os.path.join(out, v))
+                if r is not None and _signature(r.summary) == ref:
+                    merged[v] = r
+        return merged
 
     def _finish(self, out, results, dx, t_end, paper):
         os.makedirs(out, exist_ok=True)
@@ -110,8 +135,30 @@ class Case:
                                       "particles": r.info["particles"]}
                                   for v, r in results.items()},
                         metrics=self.compare(results))
-            output.write_json(os.path.join(out, "run.json"), data)
+            output.write_json(os.path.join(out, SUMMARY), data)
         self.plot(results, os.path.join(out, "plot.png"))
+
+
+def _signature(summary):
+    """What two variant runs must share to be compared."""
+    c = summary["config"]
+    return (summary["dx_m"], summary["t_end_s"], summary["paper_resolution"], c["dt_mode"],
+            c["dt"] if c["dt_mode"] == "fixed" else None)
+
+
+def _load_finished(vdir):
+    """The RunResult (without a simulation) of the finished run in vdir, or
+    None. A run that has not finished has no run.json: the runner removes
+    the previous one when it starts."""
+    try:
+        with open(os.path.join(vdir, SUMMARY)) as fh:
+            summary = json.load(fh)
+        header, table = output.read_csv(os.path.join(vdir, summary["files"]["gauges"]))
+    except (OSError, ValueError, KeyError):
+        return None
+    r = RunResult(vdir, header, table, summary, None)
+    r.metrics, r.summary = summary["metrics"], summary
+    return r
 
 
 def _remaining(max_wall, start):
@@ -135,6 +182,9 @@ def case_arguments(parser):
     parser.add_argument("--quiet", action="store_true", help="no progress output")
     parser.add_argument("--max-wall", type=_positive_float("--max-wall"), metavar="SECONDS",
                         help="stop after this wall time with a checkpoint to resume from")
+    parser.add_argument("--checkpoint-every", type=_positive_float("--checkpoint-every"),
+                        metavar="SECONDS", help="also write the checkpoint every SECONDS of "
+                        "simulated time, so that a killed run loses at most that much")
 
 
 def _positive_float(option):

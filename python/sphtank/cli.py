@@ -1,15 +1,19 @@
 """The `sphtank` command line:
 
     sphtank run CASE [--out DIR] [--dx DX] [--t-end T] [--threads N] [--paper]
-                     [--dt SECONDS] [--max-wall SECONDS]
+                     [--dt SECONDS] [--variant V] [--max-wall SECONDS]
+                     [--checkpoint-every SECONDS]
     sphtank run --resume DIR [--t-end T] [--threads N] [--max-wall SECONDS]
+                             [--checkpoint-every SECONDS]
     sphtank cases
 
 CASE is a case name (see `sphtank cases`) or the path of a case script. A bad
 value exits with status 2 and one line naming it. A run stopped by SIGINT
 (Ctrl-C), SIGTERM or --max-wall writes its checkpoint first and exits with
 status 130, 143 or 3; `sphtank run --resume DIR` continues it and gives the
-same results, bit for bit, as the uninterrupted run."""
+same results, bit for bit, as the uninterrupted run. --checkpoint-every also
+covers a run that is killed outright. Variants run one at a time (--variant)
+or resumed into the same folder are compared at its top level once finished."""
 import argparse
 import importlib
 import importlib.util
@@ -72,7 +76,8 @@ def run_case_command(case, args):
         results = case.run(out, dx=args.dx, t_end=args.t_end, threads=args.threads,
                            paper=args.paper, progress=not args.quiet,
                            variants=args.variant, output_every=args.output_every,
-                           max_wall=args.max_wall, dt=args.dt)
+                           max_wall=args.max_wall, dt=args.dt,
+                           checkpoint_every=args.checkpoint_every)
     except RunInterrupted as e:
         return _interrupted(e)
     except (ValueError, SphError, OSError) as e:
@@ -88,7 +93,8 @@ def _resume(args):
         _, meta = Runner.read_meta(args.resume)
         case = load_case(meta["case"])
         result = case.resume(args.resume, t_end=args.t_end, threads=args.threads,
-                             progress=not args.quiet, max_wall=args.max_wall)
+                             progress=not args.quiet, max_wall=args.max_wall,
+                             checkpoint_every=args.checkpoint_every)
     except RunInterrupted as e:
         return _interrupted(e)
     except (ValueError, SphError, OSError, KeyError) as e:

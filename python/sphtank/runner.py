@@ -20,6 +20,8 @@ from .validate import positive
 from .wavemaker import AbsorbingController
 
 CHECKPOINT = "checkpoint.h5"
+#: The run's summary, written by the case once the run has finished.
+SUMMARY = "run.json"
 #: Above this Mach number the density errors of the weakly compressible model
 #: (~Ma^2) exceed 1%.
 MACH_LIMIT = 0.1
@@ -176,6 +178,7 @@ class Runner:
         return {"next_gauge": self.next_gauge, "next_output": self.next_output,
                 "next_checkpoint": self.next_checkpoint, "rows": self.rows,
                 "pvd": self.pv.entries, "controllers": [c.state() for c in self.ctl],
+                "checkpoint_every": self.checkpoint_every,
                 "since_feedback": self.since_feedback, "wall_s": self.wall_before,
                 "output_s": self.output_s, "mass0": self.mass0}
 
@@ -212,11 +215,13 @@ class Runner:
         st = self.prepare(resume)
         if resume is None:
             self.sim.check_dt()  # a bad dt must fail before any file is written
+            # an earlier run's summary would describe the files replaced now
+            _remove(os.path.join(self.out_dir, SUMMARY))
         self.pv = output.ParaViewWriter(self.out_dir, st["pvd"] if st else None)
         self.rows = st["rows"] if st else []
         self.next_gauge = st["next_gauge"] if st else 0.0
         self.next_output = st["next_output"] if st else 0.0
-        self.next_checkpoint = st["next_checkpoint"] if st else (self.checkpoint_every or math.inf)
+        self._checkpoint_schedule(st)
         self.wall_before = st["wall_s"] if st else 0.0
         self.output_s = st["output_s"] if st else 0.0
         sim = self.sim
@@ -259,6 +264,16 @@ class Runner:
         self.wall_before += wallclock.perf_counter() - start
         self.checkpoint()
         return self._finish(stats0, steps0, start)
+
+    def _checkpoint_schedule(self, st):
+        """A resumed run keeps its checkpoint interval unless given a new one."""
+        saved = st.get("checkpoint_every") if st else None
+        if self.checkpoint_every is None:
+            self.checkpoint_every = saved
+        if st and self.checkpoint_every == saved:
+            self.next_checkpoint = st["next_checkpoint"]
+        else:
+            self.next_checkpoint = self.sim.time + (self.checkpoint_every or math.inf)
 
     def _should_stop(self):
         if self._stop is None and self.max_wall is not None and \
@@ -370,6 +385,13 @@ class _StopOnSignal:
         for s, h in self.saved.items():
             signal.signal(s, h)
         return False
+
+
+def _remove(path):
+    try:
+        os.remove(path)
+    except FileNotFoundError:
+        pass
 
 
 def _check_output_folder(out_dir, n, t_end, output_every):
