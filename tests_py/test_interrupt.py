@@ -1,6 +1,7 @@
 """No lost work: a run stopped by the wall-time limit or by SIGINT writes a
 checkpoint, and resuming from it gives the uninterrupted run bit for bit."""
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -90,6 +91,7 @@ def test_a_killed_run_resumes_from_its_periodic_checkpoint(tmp_path):
         line = p.stderr.readline()
         assert line, p.wait()
         if "t =" in line and float(line.split("t = ")[1].split(" ")[0]) > 0.2:
+            assert re.search(r" so far, about \d+ s to go$", line), line
             break
     p.kill()
     p.wait(timeout=60)

@@ -68,6 +68,7 @@ class _Progress:
     def __init__(self, t0, t_end, label, enabled):
         self.t_end, self.label, self.enabled = t_end, label, enabled
         self.bar = None
+        self.t0 = t0
         self.next_line = t0
         self.start = wallclock.perf_counter()
         if enabled and sys.stderr.isatty():
@@ -85,13 +86,25 @@ class _Progress:
             self.bar.n = round(min(t, self.t_end), 6)
             self.bar.set_postfix_str(f"{rate:.0f} steps/s", refresh=True)
         elif t >= self.next_line:
-            print(f"{self.label}: t = {t:.3f} / {self.t_end:g} s, {rate:.0f} steps/s",
+            wall = wallclock.perf_counter() - self.start
+            left = wall * (self.t_end - t) / (t - self.t0) if t > self.t0 else math.nan
+            print(f"{self.label}: t = {t:.3f} / {self.t_end:g} s, {rate:.0f} steps/s, "
+                  f"{_duration(wall)} so far, about {_duration(left)} to go",
                   file=sys.stderr, flush=True)
             self.next_line += 0.1 * self.t_end
 
     def close(self):
         if self.bar is not None:
             self.bar.close()
+
+
+def _duration(seconds):
+    if not math.isfinite(seconds):
+        return "?"
+    seconds = max(seconds, 0.0)
+    if seconds < 120:
+        return f"{seconds:.0f} s"
+    return f"{seconds / 60:.0f} min" if seconds < 7200 else f"{seconds / 3600:.1f} h"
 
 
 class Runner:
