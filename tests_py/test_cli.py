@@ -67,3 +67,18 @@ def test_case_script_and_cli_agree(tmp_path):
     assert r.returncode == 2 and "dt 0.01 exceeds the stability limit" in r.stderr, r.stderr
     assert len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert {f: (tmp_path / "b" / f).read_bytes() for f in os.listdir(tmp_path / "b")} == before
+
+
+def test_a_case_script_outside_cases_resumes(tmp_path):
+    script = tmp_path / "my_break.py"
+    script.write_text("from sphtank.cases.dam_break import DamBreak\n\n\n"
+                      "class MyBreak(DamBreak):\n    name = 'my_break'\n\n\n"
+                      "CASE = MyBreak()\n")
+    out = str(tmp_path / "out")
+    r = run(SPHTANK, "run", str(script), "--t-end", "0.02", "--out", out, "--quiet")
+    assert r.returncode == 0, r.stderr
+    r = run(SPHTANK, "run", "--resume", out, "--t-end", "0.03", "--quiet")
+    assert r.returncode == 0 and "my_break: resumed to t = 0.03" in r.stdout, r.stderr
+    script.unlink()
+    r = run(SPHTANK, "run", "--resume", out, "--t-end", "0.04", "--quiet")
+    assert r.returncode == 2 and f"case script {script} does not exist" in r.stderr, r.stderr

@@ -24,6 +24,7 @@ class Case:
     output_every = 0.5
     gauge_every = 0.02
     assumptions = {}
+    source = None  # the script's path, for a case not in cases/
 
     def scene(self, dx, variant, paper):
         raise TypeError(f"case {self.name} must define scene()")
@@ -100,7 +101,8 @@ class Case:
 
     def _meta(self, v, dx, paper, dt):
         """What a checkpoint must hold to rebuild the case's scene on resume."""
-        return {"case": self.name, "variant": v, "dx": dx, "paper": paper, "dt": dt}
+        return {"case": self.name, "source": self.source, "variant": v, "dx": dx,
+                "paper": paper, "dt": dt}
 
     def _info(self, dx, t_end, paper):
         return {"case": self.name, "description": self.description, "dx_m": dx,

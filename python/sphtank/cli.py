@@ -38,6 +38,8 @@ def load_case(name):
             os.path.splitext(os.path.basename(name))[0], name)
         module = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(module)
+        if hasattr(module, "CASE"):
+            module.CASE.source = os.path.abspath(name)  # for --resume
     else:
         names = case_names()
         if name not in names:
@@ -91,7 +93,7 @@ def _resume(args):
     from .runner import Runner
     try:
         _, meta = Runner.read_meta(args.resume)
-        case = load_case(meta["case"])
+        case = load_case(meta.get("source") or meta["case"])
         result = case.resume(args.resume, t_end=args.t_end, threads=args.threads,
                              progress=not args.quiet, max_wall=args.max_wall,
                              checkpoint_every=args.checkpoint_every)
