@@ -4,6 +4,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -22,22 +24,21 @@ def test_accuracy_study_quick():
     assert "Cheapest setting" in r.stdout
 
 
-def test_numerics_scripts_run():
+@pytest.mark.parametrize("args, expected", [
+    (["slosh_decay.py", "--hdx", "1.5", "--coefh", "1.4"], ["| 1.98 (1.4) | "]),
+    (["flume_decay.py", "--hdx", "1.2", "--periods", "1"], ["3.0 L (x = 5.99 m): "]),
+    (["surface_creep.py", "--dx", "0.05", "--times", "0.5", "1", "--set", "filter=none",
+      "--set"], ["| filter=none | ", "| defaults | "]),
+    (["late_waves.py", "--dx", "0.05", "--length", "6", "--t-end", "8", "--late", "6"],
+     ["| 1.50 | ", "| 3.00 | "]),
+])
+def test_numerics_scripts_run(args, expected):
     # the commands behind docs/numerics.md's tables
     env = dict(os.environ, OMP_NUM_THREADS="2")
-    r = subprocess.run([sys.executable, "bench/slosh_decay.py", "--hdx", "1.5", "--coefh", "1.4"],
-                       cwd=ROOT, capture_output=True, text=True, env=env)
+    r = subprocess.run([sys.executable, os.path.join("bench", args[0]), *args[1:]], cwd=ROOT,
+                       capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
-    assert "| 1.98 (1.4) | " in r.stdout and "nan" not in r.stdout
-    r = subprocess.run([sys.executable, "bench/flume_decay.py", "--hdx", "1.2", "--periods", "1"],
-                       cwd=ROOT, capture_output=True, text=True, env=env)
-    assert r.returncode == 0, r.stderr
-    assert "3.0 L (x = 5.99 m): " in r.stdout and "nan" not in r.stdout
-    r = subprocess.run([sys.executable, "bench/surface_creep.py", "--dx", "0.05", "--times", "0.5",
-                        "1", "--set", "filter=none", "--set"], cwd=ROOT, capture_output=True,
-                       text=True, env=env)
-    assert r.returncode == 0, r.stderr
-    assert "| filter=none | " in r.stdout and "| defaults | " in r.stdout and "nan" not in r.stdout
+    assert all(e in r.stdout for e in expected) and "nan" not in r.stdout, r.stdout
 
 
 def test_accuracy_table_picks_the_cheapest_and_flags_blow_ups():

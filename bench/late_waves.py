@@ -1,0 +1,71 @@
+"""Wave height along the wave_flume case, early and late in the run: the
+first two waves of the train at each gauge against the waves after --late
+seconds, gauges every 0.25 m from 1 m to the damping zone
+(docs/numerics.md section 10).
+
+    .venv/bin/python bench/late_waves.py                  # coarse, 10 m flume
+    .venv/bin/python bench/late_waves.py --length 14      # zone moved to 11-14 m
+    .venv/bin/python bench/late_waves.py --absorbing --dx 0.008   # the paper's dx
+"""
+import argparse
+import math
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "cases"))
+import wave_flume as case  # noqa: E402  (the case's wave, depth and zone)
+
+
+def heights(t, eta, t0, period):
+    """Crest-to-trough height of each whole period after t0."""
+    out = []
+    k = 0
+    while t0 + (k + 1) * period <= t[-1] + 1e-9:
+        w = (t >= t0 + k * period) & (t < t0 + (k + 1) * period) & np.isfinite(eta)
+        out.append(eta[w].max() - eta[w].min() if np.any(w) else math.nan)
+        k += 1
+    return np.array(out)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dx", type=float, default=case.CASE.coarse_dx, help="particle spacing [m]")
+    ap.add_argument("--length", type=float, default=case.LENGTH, help="flume length [m]")
+    ap.add_argument("--t-end", type=float, default=case.CASE.paper_t_end,
+                    help="simulated time [s] (default: the case's --paper duration)")
+    ap.add_argument("--late", type=float, default=12.0,
+                    help="waves starting after this time [s] are 'late'")
+    ap.add_argument("--absorbing", action="store_true",
+                    help="the case's absorbing piston (default: a plain piston)")
+    ap.add_argument("--threads", type=int, default=None)
+    a = ap.parse_args(argv)
+    import sphtank as st
+    from sphtank.flume import arrival, flume
+    wave, depth = case.WAVE, case.DEPTH
+    scene = flume(a.dx, depth, a.length, wave, "late_waves", absorbing=a.absorbing,
+                  zone=case.ZONE)
+    xs = [round(x, 2) for x in np.arange(1.0, a.length - case.ZONE + 1e-6, 0.25)]
+    for x in xs:
+        scene.gauge(x)
+    with tempfile.TemporaryDirectory() as d:
+        r = st.Runner(scene.build(), d, a.t_end, output_every=None, progress=False,
+                      threads=a.threads).run()
+    print(f"dx {a.dx} m, {a.length:g} m flume, zone from {a.length - case.ZONE:g} m, "
+          f"{'absorbing' if a.absorbing else 'plain'} piston, t_end {a.t_end:.2f} s")
+    print("| x [m] | first 2 waves | waves after t = %g s | n late |" % a.late)
+    print("|---|---|---|---|")
+    for x in xs:
+        t0 = arrival(x, wave, depth)
+        h = heights(r.t, r.column(f"eta_x{x:.2f}"), t0, wave.period) / wave.height - 1.0
+        late = h[t0 + np.arange(h.size) * wave.period >= a.late]
+        early = f"{100 * np.mean(h[:2]):+.1f}%" if h.size >= 2 else "-"
+        print(f"| {x:.2f} | {early} | "
+              f"{f'{100 * np.mean(late):+.1f}%' if late.size else '-'} | {late.size} |")
+
+
+if __name__ == "__main__":
+    main()
