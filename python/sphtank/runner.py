@@ -81,12 +81,12 @@ class _Progress:
     def update(self, t, steps):
         if not self.enabled:
             return
-        rate = steps / max(wallclock.perf_counter() - self.start, 1e-9)
+        wall = wallclock.perf_counter() - self.start
+        rate = steps / max(wall, 1e-9)
         if self.bar is not None:
             self.bar.n = round(min(t, self.t_end), 6)
             self.bar.set_postfix_str(f"{rate:.0f} steps/s", refresh=True)
         elif t >= self.next_line:
-            wall = wallclock.perf_counter() - self.start
             left = wall * (self.t_end - t) / (t - self.t0) if t > self.t0 else math.nan
             print(f"{self.label}: t = {t:.3f} / {self.t_end:g} s, {rate:.0f} steps/s, "
                   f"{_duration(wall)} so far, about {_duration(left)} to go",
