@@ -5,7 +5,8 @@ seconds, gauges every 0.25 m from 1 m to the damping zone
 
     .venv/bin/python bench/late_waves.py                  # coarse, 10 m flume
     .venv/bin/python bench/late_waves.py --length 14      # zone moved to 11-14 m
-    .venv/bin/python bench/late_waves.py --absorbing --dx 0.008   # the paper's dx
+    .venv/bin/python bench/late_waves.py --absorbing --gauges 1.3 6.4   # the case's gauges
+    .venv/bin/python bench/late_waves.py --from out/paper/wave_flume   # a finished run
 """
 import argparse
 import math
@@ -41,14 +42,43 @@ def main(argv=None):
                     help="waves starting after this time [s] are 'late'")
     ap.add_argument("--absorbing", action="store_true",
                     help="the case's absorbing piston (default: a plain piston)")
+    ap.add_argument("--gauges", type=float, nargs="*",
+                    help="gauge positions [m] (default: every 0.25 m from 1 m to the zone)")
+    ap.add_argument("--from", dest="run_dir", metavar="DIR",
+                    help="analyse the gauges.csv of a finished wave_flume run instead")
     ap.add_argument("--threads", type=int, default=None)
     a = ap.parse_args(argv)
-    import sphtank as st
-    from sphtank.flume import arrival, flume
+    from sphtank import output
+    from sphtank.flume import arrival
     wave, depth = case.WAVE, case.DEPTH
-    scene = flume(a.dx, depth, a.length, wave, "late_waves", absorbing=a.absorbing,
+    if a.run_dir:
+        header, table = output.read_csv(os.path.join(a.run_dir, "gauges.csv"))
+        print(f"{a.run_dir}/gauges.csv")
+    else:
+        header, table = simulate(a)
+    t = table[:, 0]
+    print("| x [m] | first 2 waves | waves after t = %g s | n late |" % a.late)
+    print("|---|---|---|---|")
+    for i, name in enumerate(header):
+        if not name.startswith("eta_x"):
+            continue
+        x = float(name[len("eta_x"):].split(" ")[0])
+        t0 = arrival(x, wave, depth)
+        h = heights(t, table[:, i], t0, wave.period) / wave.height - 1.0
+        late = h[t0 + np.arange(h.size) * wave.period >= a.late]
+        early = f"{100 * np.mean(h[:2]):+.1f}%" if h.size >= 2 else "-"
+        print(f"| {x:.2f} | {early} | "
+              f"{f'{100 * np.mean(late):+.1f}%' if late.size else '-'} | {late.size} |")
+
+
+
+def simulate(a):
+    """(header, table) of the gauges of the case's flume run as asked."""
+    import sphtank as st
+    from sphtank.flume import flume
+    scene = flume(a.dx, case.DEPTH, a.length, case.WAVE, "late_waves", absorbing=a.absorbing,
                   zone=case.ZONE)
-    xs = [round(x, 2) for x in np.arange(1.0, a.length - case.ZONE + 1e-6, 0.25)]
+    xs = a.gauges or [round(x, 2) for x in np.arange(1.0, a.length - case.ZONE + 1e-6, 0.25)]
     for x in xs:
         scene.gauge(x)
     with tempfile.TemporaryDirectory() as d:
@@ -56,15 +86,7 @@ def main(argv=None):
                       threads=a.threads).run()
     print(f"dx {a.dx} m, {a.length:g} m flume, zone from {a.length - case.ZONE:g} m, "
           f"{'absorbing' if a.absorbing else 'plain'} piston, t_end {a.t_end:.2f} s")
-    print("| x [m] | first 2 waves | waves after t = %g s | n late |" % a.late)
-    print("|---|---|---|---|")
-    for x in xs:
-        t0 = arrival(x, wave, depth)
-        h = heights(r.t, r.column(f"eta_x{x:.2f}"), t0, wave.period) / wave.height - 1.0
-        late = h[t0 + np.arange(h.size) * wave.period >= a.late]
-        early = f"{100 * np.mean(h[:2]):+.1f}%" if h.size >= 2 else "-"
-        print(f"| {x:.2f} | {early} | "
-              f"{f'{100 * np.mean(late):+.1f}%' if late.size else '-'} | {late.size} |")
+    return r.header, r.table
 
 
 if __name__ == "__main__":
