@@ -9,7 +9,6 @@ seconds, gauges every 0.25 m from 1 m to the damping zone
     .venv/bin/python bench/late_waves.py --from out/paper/wave_flume   # a finished run
 """
 import argparse
-import math
 import os
 import sys
 import tempfile
@@ -19,17 +18,6 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "cases"))
 import wave_flume as case  # noqa: E402  (the case's wave, depth and zone)
-
-
-def heights(t, eta, t0, period):
-    """Crest-to-trough height of each whole period after t0."""
-    out = []
-    k = 0
-    while t0 + (k + 1) * period <= t[-1] + 1e-9:
-        w = (t >= t0 + k * period) & (t < t0 + (k + 1) * period) & np.isfinite(eta)
-        out.append(eta[w].max() - eta[w].min() if np.any(w) else math.nan)
-        k += 1
-    return np.array(out)
 
 
 def main(argv=None):
@@ -48,7 +36,7 @@ def main(argv=None):
                     help="analyse the gauges.csv of a finished wave_flume run instead")
     ap.add_argument("--threads", type=int, default=None)
     a = ap.parse_args(argv)
-    from sphtank import output
+    from sphtank import analysis, output
     from sphtank.flume import arrival
     wave, depth = case.WAVE, case.DEPTH
     if a.run_dir:
@@ -64,12 +52,11 @@ def main(argv=None):
             continue
         x = float(name[len("eta_x"):].split(" ")[0])
         t0 = arrival(x, wave, depth)
-        h = heights(t, table[:, i], t0, wave.period) / wave.height - 1.0
+        h = analysis.period_heights(t, table[:, i], t0, wave.period) / wave.height - 1.0
         late = h[t0 + np.arange(h.size) * wave.period >= a.late]
         early = f"{100 * np.mean(h[:2]):+.1f}%" if h.size >= 2 else "-"
         print(f"| {x:.2f} | {early} | "
               f"{f'{100 * np.mean(late):+.1f}%' if late.size else '-'} | {late.size} |")
-
 
 
 def simulate(a):

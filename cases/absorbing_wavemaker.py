@@ -69,17 +69,8 @@ class AbsorbingWavemaker(Case):
         out = {}
         for name, x in layout(length).items():
             eta = result.column(f"eta_x{x:.2f}")
-            # height of each period after the return: max - min per period
-            heights = []
-            n = 0
-            while t_ret + (n + 1) * WAVE.period <= result.t[-1] + 1e-9:
-                w = (result.t >= t_ret + n * WAVE.period) & (result.t < t_ret + (n + 1) * WAVE.period)
-                seg = eta[w]
-                seg = seg[np.isfinite(seg)]
-                if seg.size:
-                    heights.append(float(seg.max() - seg.min()))
-                n += 1
-            heights = np.array(heights)
+            heights = analysis.period_heights(result.t, eta, t_ret, WAVE.period)
+            heights = heights[np.isfinite(heights)]
             if name.startswith("antinode") and heights.size >= 3:
                 first = heights[:3].mean()
                 last = heights[-3:].mean()

@@ -19,6 +19,27 @@ def test_zero_crossing_recovers_height_and_period():
         analysis.zero_crossing(t, eta, t0=100.0)
 
 
+def test_period_heights_follow_a_growing_wave_and_mark_gaps():
+    period, dt = 1.5, 0.001
+    t = np.arange(0.0, 10.0 + dt / 2, dt)
+    amp = 0.01 * (1.0 + 0.1 * np.floor(t / period))  # steps up each period
+    eta = amp * np.sin(2 * math.pi * t / period) - 0.3  # an offset must not matter
+    eta[(t >= 4.4) & (t < 6.05)] = np.nan  # all of the fourth period, [4.5, 6), lost
+    h = analysis.period_heights(t, eta, 0.0, period)
+    # 10 s holds six whole periods (9 s); the seventh is cut by the record's end
+    assert h.size == 6
+    assert math.isnan(h[3]) and np.isfinite(np.delete(h, 3)).all()
+    # sampled at 1 ms the crest is missed by at most (w dt)^2 / 8 relative
+    want = 2 * 0.01 * (1.0 + 0.1 * np.arange(6))
+    np.testing.assert_allclose(np.delete(h, 3), np.delete(want, 3), rtol=1e-5)
+    # a record that ends exactly on a period boundary keeps its last period
+    end = t <= 9.0 + dt / 2
+    assert analysis.period_heights(t[end], eta[end], 0.0, period).size == 6
+    assert analysis.period_heights(t, eta, 20.0, period).size == 0
+    with pytest.raises(ValueError, match="period > 0, got 0"):
+        analysis.period_heights(t, eta, 0.0, 0.0)
+
+
 def test_fitted_period_ignores_spikes_and_decay():
     t = np.arange(0.0, 7.0, 0.012)
     eta = 0.02 * np.exp(-0.08 * t) * np.sin(2 * math.pi * t / 1.1818)

@@ -44,6 +44,25 @@ def zero_crossing(t, eta, t0=None, t1=None):
     }
 
 
+def period_heights(t, eta, t0, period):
+    """Crest-to-trough height of eta in each whole period [t0 + k T, t0 +
+    (k + 1) T) that the record covers; NaN for a period without a finite
+    sample. Unlike zero_crossing it needs no crossings, so it also measures
+    a standing-wave node or a wave train still growing."""
+    if not period > 0.0:
+        raise ValueError(f"period_heights needs a period > 0, got {period}")
+    t = np.asarray(t, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    out = []
+    k = 0
+    # the tolerance keeps a last period that ends on the last sample
+    while t.size and t0 + (k + 1) * period <= t[-1] + 1e-9:
+        w = (t >= t0 + k * period) & (t < t0 + (k + 1) * period) & np.isfinite(eta)
+        out.append(float(eta[w].max() - eta[w].min()) if np.any(w) else math.nan)
+        k += 1
+    return np.array(out)
+
+
 def fitted_period(t, eta, guess, t0=None, t1=None, span=0.3):
     """Period of the sinusoid c + a cos(wt) + b sin(wt) that fits eta best
     (least squares), searched within +-span of guess: robust against the
