@@ -6,7 +6,7 @@ CC       ?= cc
 BUILD    ?= build
 OPT      ?= -O3
 # NATIVE=1 (default) compiles for this machine's vector units (AVX2/AVX-512
-# gathers make the pair loop 2x faster); NATIVE=0 for a portable x86-64 build.
+# make the pair loop about 2x faster); NATIVE=0 for a portable x86-64 build.
 NATIVE   ?= 1
 WARN      = -std=c99 -Wall -Wextra -pedantic
 ifeq ($(WERROR),1)
@@ -19,7 +19,9 @@ PKGS      = gsl hdf5
 PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 CPPFLAGS += -Iinclude $(PKG_CFLAGS) -D_POSIX_C_SOURCE=200809L
-CFLAGS   += $(OPT) $(WARN) -fopenmp -fPIC -g -fno-math-errno
+# -fno-trapping-math: no FP traps are ever enabled, and without it GCC will
+# not vectorise the pair loop's branches on AVX2 (scalar there: 1.8x slower)
+CFLAGS   += $(OPT) $(WARN) -fopenmp -fPIC -g -fno-math-errno -fno-trapping-math
 LDLIBS   += $(PKG_LIBS) -lm
 SAN       =
 
@@ -35,7 +37,10 @@ TEST_BIN = $(BUILD)/tests_c/run_tests
 VENV   = .venv
 PY     = $(VENV)/bin/python
 PIP    = $(VENV)/bin/pip
-PYDEPS = numpy cffi vtk h5py matplotlib tqdm pytest mpmath setuptools wheel
+# one pytest worker per core, one OpenMP thread each: the small cases of the
+# suite run 1.3x faster side by side than one after another on two threads
+PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto
+PYDEPS = numpy cffi vtk h5py matplotlib tqdm pytest pytest-xdist mpmath setuptools wheel
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 
 .PHONY: FORCE all lib help deps test test-c test-py check-asan check-valgrind check-install \
@@ -139,20 +144,22 @@ check-install:
 	rm -rf $$d; echo "check-install: OK (shared and static)"
 
 # --- Python -----------------------------------------------------------------
-$(VENV)/.deps:
+# the stamp names PYDEPS, so that adding a package updates an existing .venv
+DEPS_STAMP = $(VENV)/.deps-$(shell echo '$(PYDEPS)' | md5sum | cut -c1-8)
+$(DEPS_STAMP):
 	python3 -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q $(PYDEPS)
 	touch $@
 
-$(VENV)/.sphtank: $(VENV)/.deps $(LIBA) $(wildcard python/sphtank/*.py) $(wildcard cases/*.py) setup.py pyproject.toml
+$(VENV)/.sphtank: $(DEPS_STAMP) $(LIBA) $(wildcard python/sphtank/*.py) $(wildcard cases/*.py) setup.py pyproject.toml
 	$(PIP) install -q --no-build-isolation --no-deps .
 	touch $@
 
 venv python: $(VENV)/.sphtank
 
 test-py: $(VENV)/.sphtank
-	$(PY) -m pytest -q -m "not slow" tests_py
+	$(PYTEST) -m "not slow" tests_py
 
 test-extremes: $(VENV)/.sphtank
 	$(PY) -m pytest -q -s tests_py/test_extremes.py
@@ -160,7 +167,7 @@ test-extremes: $(VENV)/.sphtank
 test-all: deps
 	$(MAKE) --no-print-directory test-c
 	$(MAKE) --no-print-directory $(VENV)/.sphtank
-	$(PY) -m pytest -q tests_py
+	$(PYTEST) tests_py
 
 test: deps
 	$(MAKE) --no-print-directory test-c test-py

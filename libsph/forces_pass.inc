@@ -130,8 +130,10 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
             double diff = 0.0;
 #endif
 #if defined(_OPENMP) && defined(__AVX2__)
-/* vectorised with hardware gathers; without them (plain SSE2) the emulated
- * gathers make the vector loop slower than the scalar one */
+/* vectorised 4 wide from AVX2 on (GCC emulates the gathers on AMD Zen:
+ * 1.8x faster than scalar there); on plain SSE2 the 2-wide loop with
+ * emulated gathers is slower than the scalar one. Needs -fno-trapping-math
+ * (Makefile) to if-convert the kernel's branches. */
 #pragma omp simd reduction(+ : ax, az, drho, nt PASS_SIMD_SPS PASS_SIMD_XSPH PASS_SIMD_DDT) reduction(max : vs)
 #endif
             for (k = 0; k < cnt; ++k) {
