@@ -34,9 +34,8 @@ def test_accuracy_study_quick():
 ])
 def test_numerics_scripts_run(args, expected):
     # the commands behind docs/numerics.md's tables
-    env = dict(os.environ, OMP_NUM_THREADS="2")
     r = subprocess.run([sys.executable, os.path.join("bench", args[0]), *args[1:]], cwd=ROOT,
-                       capture_output=True, text=True, env=env)
+                       capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert all(e in r.stdout for e in expected) and "nan" not in r.stdout, r.stdout
 

@@ -9,12 +9,12 @@ import pytest
 
 from sphtank.cli import load_case
 
-THREADS = 2
-
-
 def run_case(name, tmp_path_factory, **kw):
+    """Runs on the OpenMP threads of the environment: `make test` gives each
+    pytest worker one, and each variant of a case is its own test, so that
+    the workers share the long runs."""
     out = str(tmp_path_factory.mktemp(name))
-    results = load_case(name).run(out, threads=THREADS, progress=False, **kw)
+    results = load_case(name).run(out, progress=False, **kw)
     return out, results
 
 
@@ -113,56 +113,71 @@ def test_wave_flume_makes_the_target_wave(flume):
         assert math.isfinite(m[k])
 
 
-@pytest.fixture(scope="module")
-def sponge(tmp_path_factory):
-    return run_case("sponge_layer", tmp_path_factory)
-
-
-def test_sponge_layer_absorbs(sponge):
-    out, res = sponge
-    top = variant_summary(out, {"with_zone", "without_zone"})
-    for v in top["variants"]:
-        common_files(os.path.join(out, v))
-    kr_with = top["metrics"]["kr_with_zone"]
-    kr_without = top["metrics"]["kr_without_zone"]
-    assert kr_with < 0.1  # the issue's coarse bound
-    # a bare wall reflects everything: measured 0.91 (the wave loses a few
-    # per cent of its height over the 7.5 m back to the gauges)
-    assert kr_without > 0.7
-    assert kr_with < 0.2 * kr_without
+def sponge_variant(v, tmp_path_factory):
+    out, _ = run_case("sponge_layer", tmp_path_factory, variants=[v])
+    variant_summary(out, {v})
     assert os.path.exists(os.path.join(out, "plot.png"))
+    return common_files(os.path.join(out, v))["metrics"]
 
 
-@pytest.fixture(scope="module")
-def absorbing(tmp_path_factory):
-    return run_case("absorbing_wavemaker", tmp_path_factory)
+def test_sponge_layer_absorbs(tmp_path_factory):
+    # the issue's coarse bound (measured 0.047; 0.05 is the paper's)
+    assert sponge_variant("with_zone", tmp_path_factory)["reflection_coefficient"] < 0.1
 
 
-def test_absorbing_paddle_keeps_antinodes_steady(absorbing):
-    out, res = absorbing
-    top = variant_summary(out, {"absorbing", "general", "long_wave_gain"})
+def test_a_bare_wall_reflects_everything(tmp_path_factory):
+    # measured 0.93: the wave loses a few per cent of its height over the
+    # 7.5 m back to the gauges
+    assert sponge_variant("without_zone", tmp_path_factory)["reflection_coefficient"] > 0.7
+
+
+def absorbing_variant(v, tmp_path_factory, **limits):
+    out, _ = run_case("absorbing_wavemaker", tmp_path_factory, variants=[v])
+    variant_summary(out, {v})
+    return common_files(os.path.join(out, v), **limits)["metrics"]
+
+
+def test_absorbing_paddle_keeps_antinodes_steady(tmp_path_factory):
+    a = absorbing_variant("absorbing", tmp_path_factory)  # Mach 0.025
+    assert a["antinode1_periods"] >= 15
+    # steady within 10% over the recorded periods (measured growth -2%,
+    # largest deviation 4%)
+    assert abs(a["antinode1_growth"]) < 0.10
+    assert a["antinode1_max_deviation"] < 0.10
+    # the absorbing paddle stays near its neutral position
+    assert abs(a["paddle_mean_m"]) < 0.01
+
+
+def test_general_paddle_lets_the_standing_wave_grow(tmp_path_factory):
     # the general paddle's resonant standing wave grows to 2.7 times 2H: its
     # troughs nearly bare the bed at the antinodes and the collapsing crests
     # drive particles through the extrapolated bed (measured 346 of 2952 by
-    # the end; excluded and reported, README "Limits"), at Mach 0.47 here
-    # (0.2-0.35 on other CPUs and before the filter left the surface rows
-    # alone, docs/numerics.md section 9: a chaotic breaker); the bounds catch
-    # a blow-up (Mach > 1, most of the fluid lost). The absorbing runs stay
-    # gentle (Mach 0.025).
-    lim = {"general": dict(max_excluded=0.15, max_mach=0.6)}
-    m = {v: common_files(os.path.join(out, v), **lim.get(v, {}))["metrics"]
-         for v in top["variants"]}
-    a, g = m["absorbing"], m["general"]
-    assert a["antinode1_periods"] >= 15
-    # steady within 10% over the recorded periods
-    assert abs(a["antinode1_growth"]) < 0.10
-    assert a["antinode1_max_deviation"] < 0.10
-    assert m["long_wave_gain"]["antinode1_max_deviation"] < 0.15
-    # the general paddle re-reflects: its standing wave grows
-    assert g["antinode1_growth"] > a["antinode1_growth"] + 0.2
-    # the absorbing paddle stays near its neutral position
-    assert abs(a["paddle_mean_m"]) < 0.01
-    assert "long_wave_minus_exact_height_over_2H" in top["metrics"]
+    # the end; excluded and reported, README "Limits"), at Mach 0.2-0.47
+    # depending on the CPU's rounding (docs/numerics.md section 9: a chaotic
+    # breaker); the bounds catch a blow-up (Mach > 1, most of the fluid lost).
+    g = absorbing_variant("general", tmp_path_factory, max_excluded=0.15, max_mach=0.6)
+    # measured +96% from the first to the last three periods; the absorbing
+    # paddle's test bounds its own growth by 10%
+    assert g["antinode1_growth"] > 0.3
+
+
+@pytest.mark.slow  # 6 minutes; README reports the gain's effect from the full case
+def test_long_wave_gain_also_keeps_antinodes_steady(tmp_path_factory):
+    # measured largest deviation 5%, 5% lower than with the exact gain
+    assert absorbing_variant("long_wave_gain", tmp_path_factory)["antinode1_max_deviation"] < 0.15
+
+
+def test_absorbing_case_reports_the_long_wave_gain_difference():
+    from types import SimpleNamespace as NS
+    case = load_case("absorbing_wavemaker")
+    results = {v: NS(metrics={"antinode1_growth": 0.0, "antinode1_height_over_2H": h,
+                              "antinode1_max_deviation": 0.05})
+               for v, h in (("absorbing", 1.02), ("general", 2.7), ("long_wave_gain", 0.96))}
+    m = case.compare(results)
+    assert m["long_wave_minus_exact_height_over_2H"] == pytest.approx(0.96 - 1.02)
+    assert m["general_antinode1_height_over_2H"] == 2.7
+    assert "long_wave_minus_exact_height_over_2H" not in case.compare(
+        {"absorbing": results["absorbing"]})
 
 
 @pytest.fixture(scope="module")
