@@ -38,8 +38,9 @@ VENV   = .venv
 PY     = $(VENV)/bin/python
 PIP    = $(VENV)/bin/pip
 # one pytest worker per core, one OpenMP thread each: the small cases of the
-# suite run 1.3x faster side by side than one after another on two threads
-PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto
+# suite run 1.3x faster side by side than one after another on two threads;
+# worksteal, because plain load scheduling hands one worker all the cases
+PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist worksteal
 PYDEPS = numpy cffi vtk h5py matplotlib tqdm pytest pytest-xdist mpmath setuptools wheel
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 

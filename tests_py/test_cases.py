@@ -125,6 +125,7 @@ def test_sponge_layer_absorbs(tmp_path_factory):
     assert sponge_variant("with_zone", tmp_path_factory)["reflection_coefficient"] < 0.1
 
 
+@pytest.mark.slow  # 5 minutes, for the comparison in README's table
 def test_a_bare_wall_reflects_everything(tmp_path_factory):
     # measured 0.93: the wave loses a few per cent of its height over the
     # 7.5 m back to the gauges
