@@ -121,7 +121,7 @@ def sponge_variant(v, tmp_path_factory):
 
 
 def test_sponge_layer_absorbs(tmp_path_factory):
-    # the coarse bound (measured 0.047; 0.05 is the paper's)
+    # the coarse bound (measured 0.044; 0.05 is the paper's)
     assert sponge_variant("with_zone", tmp_path_factory)["reflection_coefficient"] < 0.1
 
 
@@ -150,15 +150,16 @@ def test_absorbing_paddle_keeps_antinodes_steady(tmp_path_factory):
 
 
 def test_general_paddle_lets_the_standing_wave_grow(tmp_path_factory):
-    # the general paddle's resonant standing wave grows to 2.7 times 2H: its
+    # the general paddle's resonant standing wave grows to 2.6 times 2H: its
     # troughs nearly bare the bed at the antinodes and the collapsing crests
-    # drive particles through the extrapolated bed (measured 346 of 2952 by
-    # the end; excluded and reported, README "Limits"), at Mach 0.2-0.47
-    # depending on the CPU's rounding (docs/numerics.md section 9: a chaotic
-    # breaker); the bounds catch a blow-up (Mach > 1, most of the fluid lost).
+    # drive particles through the extrapolated bed (measured 164 of 2952 by
+    # the end; excluded and reported, README "Limits"), at Mach 0.30. A
+    # scalar build of the pair loop, whose sums round differently, gave 346
+    # and Mach 0.47 (docs/numerics.md section 9: a chaotic breaker). The
+    # bounds catch a blow-up (Mach > 1, most of the fluid lost).
     g = absorbing_variant("general", tmp_path_factory, max_excluded=0.15, max_mach=0.6)
-    # measured +96% from the first to the last three periods; the absorbing
-    # paddle's test bounds its own growth by 10%
+    # measured +61% (scalar build +96%) from the first to the last three
+    # periods; the absorbing paddle's test bounds its own growth by 10%
     assert g["antinode1_growth"] > 0.3
 
 
