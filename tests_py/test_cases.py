@@ -9,6 +9,7 @@ import pytest
 
 from sphtank.cli import load_case
 
+
 def run_case(name, tmp_path_factory, **kw):
     """Runs on the OpenMP threads of the environment: `make test` gives each
     pytest worker one, and each variant of a case is its own test, so that
@@ -115,9 +116,11 @@ def test_wave_flume_makes_the_target_wave(flume):
 
 def sponge_variant(v, tmp_path_factory):
     out, _ = run_case("sponge_layer", tmp_path_factory, variants=[v])
-    variant_summary(out, {v})
+    top = variant_summary(out, {v})
     assert os.path.exists(os.path.join(out, "plot.png"))
-    return common_files(os.path.join(out, v))["metrics"]
+    m = common_files(os.path.join(out, v))["metrics"]
+    assert top["metrics"] == {f"kr_{v}": m["reflection_coefficient"]}
+    return m
 
 
 def test_sponge_layer_absorbs(tmp_path_factory):
