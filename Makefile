@@ -40,7 +40,7 @@ PIP    = $(VENV)/bin/pip
 # one pytest worker per core, one OpenMP thread each: the small cases of the
 # suite run 1.3x faster side by side than one after another on two threads;
 # worksteal, because plain load scheduling hands one worker all the cases
-PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist worksteal
+PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist worksteal --durations=8
 PYDEPS = numpy cffi vtk h5py matplotlib tqdm pytest pytest-xdist mpmath setuptools wheel
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 
@@ -59,7 +59,7 @@ help:
 	@echo "  make test-c         C tests only"
 	@echo "  make test-py        Python tests only"
 	@echo "  make test-extremes  the whole extremes suite, slow cases included (about an hour)"
-	@echo "  make test-all       every test, slow ones included (test plus the seawall and slow extremes)"
+	@echo "  make test-all       every test, slow ones included (test plus the slow variants and extremes)"
 	@echo "  make check-asan     C tests under AddressSanitizer + UBSan"
 	@echo "  make check-valgrind C tests under valgrind --error-exitcode=1"
 	@echo "  make check-install  install to a temporary prefix and link a C program"

@@ -190,7 +190,6 @@ def seawall(tmp_path_factory):
     return run_case("seawall", tmp_path_factory)
 
 
-@pytest.mark.slow  # 3 minutes: run by `make test-all`, left out of `make test`
 def test_seawall_runs_with_sps(seawall):
     out, res = seawall
     # the overtopping jet falls into the lee at ~4.7 m/s, Mach 0.11 at
