@@ -83,3 +83,31 @@ def test_an_unfinished_variant_waits_for_its_resume(tmp_path):
     assert t["metrics"] == {"depth_shallow": 0.2, "depth_deep": 0.3}
     deep = t["variants"]["deep"]["metrics"]
     assert deep == {"depth": 0.3, "rows": t["variants"]["shallow"]["metrics"]["rows"]}
+
+
+def test_a_variant_run_again_leaves_the_comparison_at_once(tmp_path):
+    out = str(tmp_path)
+    case = TwoDepths()
+    case.run(out, progress=False)
+    with pytest.raises(st.RunInterrupted):
+        case.run(out, variants=["shallow"], max_wall=1e-3, progress=False)
+    # while shallow runs again, the top level shows only what is finished
+    t = top(out)
+    assert list(t["variants"]) == ["deep"]
+    assert t["metrics"] == {"depth_deep": 0.3}
+    with pytest.raises(st.RunInterrupted):
+        case.run(out, variants=["deep"], max_wall=1e-3, progress=False)
+    assert not os.path.exists(os.path.join(out, "run.json"))
+    assert not os.path.exists(os.path.join(out, "plot.png"))
+    case.resume(os.path.join(out, "shallow"), progress=False)
+    assert list(top(out)["variants"]) == ["shallow"]
+
+
+def test_a_bad_step_leaves_the_comparison_as_it_was(tmp_path):
+    out = str(tmp_path)
+    case = TwoDepths()
+    case.run(out, progress=False)
+    before = top(out)
+    with pytest.raises(st.SphTimeStepError, match="stability limit"):
+        case.run(out, variants=["deep"], dt=1.0, progress=False)
+    assert top(out) == before

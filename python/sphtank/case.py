@@ -5,6 +5,7 @@ import json
 import os
 import sys
 import time
+from functools import partial
 
 from . import output
 from .runner import SUMMARY, Runner, RunResult
@@ -73,7 +74,8 @@ class Case:
                             label=f"{self.name}{'/' + v if v else ''}",
                             meta=self._meta(v, dx, paper, dt),
                             threads=threads, max_wall=_remaining(max_wall, start),
-                            checkpoint_every=checkpoint_every)
+                            checkpoint_every=checkpoint_every,
+                            on_start=None if v is None else partial(self._drop, out, v))
             results[v] = runner.run()
             self._finish_variant(results[v], v, dx, t_end, paper)
         self._finish(out, self._with_finished(out, results), dx, t_end, paper)
@@ -127,6 +129,26 @@ class Case:
                 if r is not None and _signature(r.summary) == ref:
                     merged[v] = r
         return merged
+
+    def _drop(self, out, v):
+        """Takes variant v, whose run has just started again, out of the
+        comparison in out (removed if no other variant is left in it)."""
+        try:
+            with open(os.path.join(out, SUMMARY)) as fh:
+                top = json.load(fh)
+            listed = top["variants"]
+        except (OSError, ValueError, KeyError):
+            return
+        if v not in listed:
+            return
+        rest = {u: _load_finished(os.path.join(out, u)) for u in self.variants
+                if u in listed and u != v}
+        rest = {u: r for u, r in rest.items() if r is not None}
+        if rest:
+            self._finish(out, rest, top["dx_m"], top["t_end_s"], top["paper_resolution"])
+        else:
+            for name in (SUMMARY, "plot.png"):
+                output.remove_file(os.path.join(out, name))
 
     def _finish(self, out, results, dx, t_end, paper):
         os.makedirs(out, exist_ok=True)

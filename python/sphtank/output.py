@@ -127,6 +127,14 @@ def _clean(obj):
     return obj
 
 
+def remove_file(path):
+    """Removes path if it exists."""
+    try:
+        os.remove(path)
+    except FileNotFoundError:
+        pass
+
+
 def write_json(path, data):
     def write(tmp):
         with open(tmp, "w") as fh:

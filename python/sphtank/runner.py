@@ -118,7 +118,9 @@ class Runner:
 
     def __init__(self, built, out_dir, t_end, output_every=None, gauge_every=0.02,
                  checkpoint_every=None, progress=True, label="run", meta=None, threads=None,
-                 max_wall=None):
+                 max_wall=None, on_start=None):
+        """on_start: called once a new run has removed the summary of the
+        run it replaces, so that files describing that run can follow."""
         t_end = positive("t_end", t_end)
         for name, v in (("output_every", output_every), ("gauge_every", gauge_every),
                         ("checkpoint_every", checkpoint_every), ("max_wall", max_wall)):
@@ -131,6 +133,7 @@ class Runner:
         self.progress, self.label, self.meta = progress, label, meta or {}
         self.threads = set_threads(threads)
         _check_output_folder(out_dir, len(built.x), t_end, output_every)
+        self.on_start = on_start
         self.sim = None
         self._stop = None
 
@@ -229,7 +232,9 @@ class Runner:
         if resume is None:
             self.sim.check_dt()  # a bad dt must fail before any file is written
             # an earlier run's summary would describe the files replaced now
-            _remove(os.path.join(self.out_dir, SUMMARY))
+            output.remove_file(os.path.join(self.out_dir, SUMMARY))
+            if self.on_start:
+                self.on_start()
         self.pv = output.ParaViewWriter(self.out_dir, st["pvd"] if st else None)
         self.rows = st["rows"] if st else []
         self.next_gauge = st["next_gauge"] if st else 0.0
@@ -398,13 +403,6 @@ class _StopOnSignal:
         for s, h in self.saved.items():
             signal.signal(s, h)
         return False
-
-
-def _remove(path):
-    try:
-        os.remove(path)
-    except FileNotFoundError:
-        pass
 
 
 def _check_output_folder(out_dir, n, t_end, output_every):
