@@ -174,12 +174,12 @@ def main(argv=None):
         return 0
     import sphtank as st
     from bench import machine
-    st.set_threads(2)
+    st.set_threads(1 if args.quick else 2)  # quick: a smoke test beside other tests
     here = machine()
     rows = []
     res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
     if args.quick:
-        runs = [("quick", "resolution", HEIGHT / 0.03, {})]
+        runs = [("quick", "resolution", HEIGHT / 0.05, {})]
     elif args.add:
         with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
             saved = json.load(fh)

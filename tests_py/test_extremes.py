@@ -85,7 +85,9 @@ def slosh(h_over_dx):
     return period / SLOSH_T - 1.0, heights[0] / theory - 1.0, heights[1] / heights[0] - 1.0
 
 
-@pytest.mark.parametrize("hdx", [3, 5, pytest.param(10, marks=slow), pytest.param(20, marks=slow)])
+# H/dx 5 runs in make test through test_resolution_converges
+@pytest.mark.parametrize("hdx", [3, pytest.param(5, marks=slow), pytest.param(10, marks=slow),
+                                 pytest.param(20, marks=slow)])
 def test_resolution_runs_and_reports_its_error(hdx):
     period_err, height_err, decay = slosh(hdx)
     print(f"H/dx {hdx}: period error {period_err:+.4f}, height error {height_err:+.4f}, "
@@ -142,7 +144,9 @@ def miche(kh):
     return 0.142 * math.tanh(kh)
 
 
-@pytest.mark.parametrize("steepness", [0.01, 0.05, "0.9 Miche"])
+# make test runs the steepest, the one that must warn; make test-extremes all three
+@pytest.mark.parametrize("steepness", [pytest.param(0.01, marks=slow),
+                                       pytest.param(0.05, marks=slow), "0.9 Miche"])
 def test_steep_waves_stay_stable_and_inside(steepness):
     depth, kh = 0.2, 1.0
     lam = 2.0 * math.pi * depth / kh
@@ -174,7 +178,10 @@ def test_waves_above_the_breaking_limit_warn():
 
 
 # kh, depth [m], H [m], dx [m]: H/dx ~ 4, depth/dx >= 20, H/L 0.01 .. 0.05
-DEPTHS = [pytest.param(0.3, 0.1, 0.02, 0.005, marks=slow), (1.0, 0.2, 0.038, 0.01),
+# (all slow: 17 min even for kh = 1 on a slow 2-core machine; the wave_flume
+# case test checks the generated height at kh = 1.4 in make test)
+DEPTHS = [pytest.param(0.3, 0.1, 0.02, 0.005, marks=slow),
+          pytest.param(1.0, 0.2, 0.038, 0.01, marks=slow),
           pytest.param(3.0, 0.3, 0.0314, 0.0075, marks=slow)]
 
 

@@ -49,7 +49,7 @@ def cli(*args, **kw):
 
 def full_still_water(tmp_path):
     """Runs the reference into tmp_path/full; returns the CLI arguments."""
-    args = ["run", "still_water", "--t-end", "0.6", "--threads", "1"]
+    args = ["run", "still_water", "--t-end", "0.6", "--dx", "0.04", "--threads", "1"]
     full = cli(*args, "--out", str(tmp_path / "full"), "--quiet")
     assert full.wait(timeout=300) == 0, full.stderr.read()
     return args
