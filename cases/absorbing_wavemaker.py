@@ -26,7 +26,8 @@ def layout(length):
 class AbsorbingWavemaker(Case):
     name = "absorbing_wavemaker"
     description = "general vs absorbing piston in a flume closed by a wall (paper Fig. 1-2)"
-    coarse_dx = 0.025
+    # H/dx 2: the metrics hold at a third of the cost of dx = 0.025 m (README)
+    coarse_dx = 0.04
     variants = ("absorbing", "general", "long_wave_gain")
     output_every = 1.0
 

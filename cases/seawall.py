@@ -36,7 +36,8 @@ def overtopped(sim):
 class Seawall(Case):
     name = "seawall"
     description = "regular waves over a trapezoidal sea dike, SPS on (paper Fig. 6-8)"
-    coarse_dx = 0.025
+    # H/dx 3.2, a sixth of the cost of dx = 0.025 m (README)
+    coarse_dx = 0.05
     output_every = 0.5
     t_end = arrival(GAUGES[-1], WAVE, DEPTH) + PERIODS * WAVE.period
     assumptions = {"depth_m": DEPTH, "dike_vertices_m": DIKE,

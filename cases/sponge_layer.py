@@ -16,7 +16,8 @@ GAUGES = (3.0, 3.2, 3.5)
 class SpongeLayer(Case):
     name = "sponge_layer"
     description = "3 m damping zone vs none: reflection coefficient (Mansard & Funke)"
-    coarse_dx = 0.025
+    # H/dx 2.25: the same Kr as dx = 0.025 m (README) at a third of the cost
+    coarse_dx = 0.04
     variants = ("with_zone", "without_zone")
     # the reflected wave is back at the last gauge when the wave has gone
     # to the wall and back; analyse four periods after that

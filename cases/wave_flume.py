@@ -16,7 +16,8 @@ PERIODS = 4  # analysed at the far gauge
 class WaveFlume(Case):
     name = "wave_flume"
     description = "absorbing piston + damping zone, gauges at 1.3 and 6.4 m (paper Fig. 5)"
-    coarse_dx = 0.025
+    # H/dx 1.7: the same metrics as dx = 0.025 m (README) at a third of the cost
+    coarse_dx = 0.04
     output_every = 0.5
     t_end = arrival(GAUGES[-1], WAVE, DEPTH) + (PERIODS + 0.5) * WAVE.period
     paper_t_end = arrival(GAUGES[-1], WAVE, DEPTH) + 10 * WAVE.period

@@ -103,9 +103,9 @@ def test_wave_flume_makes_the_target_wave(flume):
     out, res = flume
     m = common_files(out)["metrics"]
     assert os.path.exists(os.path.join(out, "plot.png"))
-    # the bound at the first gauge (measured -2.1%); at 6.4 m,
-    # five wavelengths on, measured -5.7%: 15% flags a return of the
-    # kernel-width decay (-36% at h = 1.41 dx)
+    # the bound at the first gauge (measured -1.1% at dx 0.04 m);
+    # at 6.4 m, five wavelengths on, measured -2.4%: 15% flags a return of
+    # the kernel-width decay (-36% at h = 1.41 dx)
     assert abs(m["gauge1_height_error"]) < 0.10
     assert abs(m["gauge2_height_error"]) < 0.15
     assert abs(m["gauge1_period_error"]) < 0.02  # the paddle imposes the period
@@ -124,13 +124,13 @@ def sponge_variant(v, tmp_path_factory):
 
 
 def test_sponge_layer_absorbs(tmp_path_factory):
-    # the coarse bound (measured 0.044; 0.05 is the paper's)
+    # the coarse bound (measured 0.043; 0.05 is the paper's)
     assert sponge_variant("with_zone", tmp_path_factory)["reflection_coefficient"] < 0.1
 
 
-@pytest.mark.slow  # 5 minutes, for the comparison in README's table
+@pytest.mark.slow  # 5 minutes on a slow machine, for the comparison in README's table
 def test_a_bare_wall_reflects_everything(tmp_path_factory):
-    # measured 0.93: the wave loses a few per cent of its height over the
+    # measured 0.94: the wave loses a few per cent of its height over the
     # 7.5 m back to the gauges
     assert sponge_variant("without_zone", tmp_path_factory)["reflection_coefficient"] > 0.7
 
@@ -142,10 +142,10 @@ def absorbing_variant(v, tmp_path_factory, **limits):
 
 
 def test_absorbing_paddle_keeps_antinodes_steady(tmp_path_factory):
-    a = absorbing_variant("absorbing", tmp_path_factory)  # Mach 0.025
+    a = absorbing_variant("absorbing", tmp_path_factory)  # Mach 0.026
     assert a["antinode1_periods"] >= 15
-    # steady within 10% over the recorded periods (measured growth -2%,
-    # largest deviation 4%)
+    # steady within 10% over the recorded periods (measured growth -4.4%,
+    # largest deviation 7.1% at dx 0.04 m; -2.5% and 3.7% at dx 0.025 m)
     assert abs(a["antinode1_growth"]) < 0.10
     assert a["antinode1_max_deviation"] < 0.10
     # the absorbing paddle stays near its neutral position
@@ -155,20 +155,22 @@ def test_absorbing_paddle_keeps_antinodes_steady(tmp_path_factory):
 def test_general_paddle_lets_the_standing_wave_grow(tmp_path_factory):
     # the general paddle's resonant standing wave grows to 2.6 times 2H: its
     # troughs nearly bare the bed at the antinodes and the collapsing crests
-    # drive particles through the extrapolated bed (measured 164 of 2952 by
-    # the end; excluded and reported, README "Limits"), at Mach 0.30. A
-    # scalar build of the pair loop, whose sums round differently, gave 346
-    # and Mach 0.47 (docs/numerics.md section 9: a chaotic breaker). The
-    # bounds catch a blow-up (Mach > 1, most of the fluid lost).
+    # drive particles through the extrapolated bed (measured 80 of 1100 by
+    # the end at dx 0.04 m; excluded and reported, README "Limits"), at Mach
+    # 0.28. A scalar build of the pair loop, whose sums round differently,
+    # gave 53 and Mach 0.23 (at dx 0.025 m: 164 and 346 of 2952, Mach 0.30
+    # and 0.47; docs/numerics.md section 9: a chaotic breaker). The bounds
+    # catch a blow-up (Mach > 1, most of the fluid lost).
     g = absorbing_variant("general", tmp_path_factory, max_excluded=0.15, max_mach=0.6)
-    # measured +61% (scalar build +96%) from the first to the last three
+    # measured +83% (scalar build +108%) from the first to the last three
     # periods; the absorbing paddle's test bounds its own growth by 10%
     assert g["antinode1_growth"] > 0.3
 
 
-@pytest.mark.slow  # 6 minutes; README reports the gain's effect from the full case
+@pytest.mark.slow  # 6 minutes on a slow machine; README reports the gain's effect
 def test_long_wave_gain_also_keeps_antinodes_steady(tmp_path_factory):
-    # measured largest deviation 5%, 5% lower than with the exact gain
+    # measured largest deviation 7.8% at dx 0.04 m (5% at 0.025 m), the
+    # antinodes 5.3% lower than with the exact gain
     assert absorbing_variant("long_wave_gain", tmp_path_factory)["antinode1_max_deviation"] < 0.15
 
 
@@ -192,8 +194,9 @@ def seawall(tmp_path_factory):
 
 def test_seawall_runs_with_sps(seawall):
     out, res = seawall
-    # the overtopping jet falls into the lee at ~4.7 m/s, Mach 0.11 at
-    # coefsound 20: density errors ~Ma^2 = 1%, accepted for this case
+    # the overtopping jet falls into the lee at up to ~4.7 m/s: Mach 0.062 at
+    # dx 0.05 m, 0.105 at 0.025 m (coefsound 20): density errors ~Ma^2 = 1%
+    # accepted for this case
     info = common_files(out, max_mach=0.15)
     assert info["config"]["sps"] == 1
     m = info["metrics"]
