@@ -85,7 +85,6 @@ def slosh(h_over_dx):
     return period / SLOSH_T - 1.0, heights[0] / theory - 1.0, heights[1] / heights[0] - 1.0
 
 
-# H/dx 5 runs in make test through test_resolution_converges
 @pytest.mark.parametrize("hdx", [3, pytest.param(5, marks=slow), pytest.param(10, marks=slow),
                                  pytest.param(20, marks=slow)])
 def test_resolution_runs_and_reports_its_error(hdx):
@@ -102,7 +101,10 @@ def test_resolution_runs_and_reports_its_error(hdx):
     assert decay > -0.04
 
 
-@pytest.mark.parametrize("coarse,fine", [(3, 5), pytest.param(5, 10, marks=slow),
+# make test checks H/dx 2 -> 3 (period error measured -0.73% -> -0.60%, 55 s
+# on a slow machine); from 3 on (-0.61, -0.43, -0.19, -0.07%) it is slow
+@pytest.mark.parametrize("coarse,fine", [(2, 3), pytest.param(3, 5, marks=slow),
+                                         pytest.param(5, 10, marks=slow),
                                          pytest.param(10, 20, marks=slow)])
 def test_resolution_converges(coarse, fine):
     assert abs(slosh(fine)[0]) < abs(slosh(coarse)[0])
