@@ -40,3 +40,27 @@ def test_resume_equals_continuous_run(tmp_path):
     with open(os.path.join(tmp_path, "full", "gauges.csv")) as f1, \
             open(os.path.join(half_dir, "gauges.csv")) as f2:
         assert f1.read() == f2.read()
+
+
+def test_a_resumed_run_records_where_each_part_ran(tmp_path):
+    """A long run may be continued on another machine: run.json must say which
+    part ran where, and the parts must add up to the whole run."""
+    d = str(tmp_path / "r")
+    first = Runner(paddle_scene().build(), d, 0.1, progress=False).run()
+    assert [s["t_to_s"] for s in first.info["segments"]] == [first.sim.time]
+    sim, meta = Runner.read_meta(d)
+    done = Runner(paddle_scene().build(), d, 0.2, progress=False).run(resume=(sim, meta))
+    seg = done.info["segments"]
+    assert len(seg) == 2 and seg[1]["t_from_s"] == seg[0]["t_to_s"] == first.sim.time
+    assert seg[0]["steps"] + seg[1]["steps"] == done.sim.steps
+    assert all(s["cpu"] and s["wall_s"] > 0 and s["threads"] >= 1 for s in seg)
+
+
+def test_a_checkpoint_older_than_segments_counts_as_one_unknown_part(tmp_path):
+    d = str(tmp_path / "r")
+    Runner(paddle_scene().build(), d, 0.1, progress=False).run()
+    sim, meta = Runner.read_meta(d)
+    del meta["runner"]["segments"]
+    done = Runner(paddle_scene().build(), d, 0.2, progress=False).run(resume=(sim, meta))
+    old, new = done.info["segments"]
+    assert old["cpu"] is None and old["steps"] + new["steps"] == done.sim.steps

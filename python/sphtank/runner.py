@@ -98,6 +98,20 @@ class _Progress:
             self.bar.close()
 
 
+def _cpu_name():
+    """The processor's name, so that a run resumed on another machine says
+    where each of its parts ran."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    import platform
+    return platform.processor() or platform.machine() or "unknown"
+
+
 def _duration(seconds):
     if not math.isfinite(seconds):
         return "?"
@@ -196,7 +210,19 @@ class Runner:
                 "pvd": self.pv.entries, "controllers": [c.state() for c in self.ctl],
                 "checkpoint_every": self.checkpoint_every,
                 "since_feedback": self.since_feedback, "wall_s": self.wall_before,
-                "output_s": self.output_s, "mass0": self.mass0}
+                "output_s": self.output_s, "mass0": self.mass0,
+                "segments": self._segments()}
+
+    def _segments(self):
+        """The earlier parts of the run and this one up to now: where each ran,
+        how far and how fast (ns_per_particle_step is this part's only)."""
+        sim, seg = self.sim, self._segment
+        steps = sim.steps - seg["steps0"]
+        wall = wallclock.perf_counter() - seg["start"]
+        return self._segments_before + [{
+            "cpu": seg["cpu"], "threads": self.threads, "t_from_s": seg["t0"],
+            "t_to_s": sim.time, "steps": steps, "wall_s": wall,
+            "ns_per_particle_step_wall": 1e9 * wall / max(steps * sim.stats()["n"], 1)}]
 
     def checkpoint(self):
         meta = dict(self.meta, runner=self._state(), t_end=self.t_end)
@@ -246,6 +272,8 @@ class Runner:
         steps0 = sim.steps
         stats0 = sim.stats()
         start = wallclock.perf_counter()
+        self._segments_before = _earlier_segments(st, sim)
+        self._segment = {"cpu": _cpu_name(), "t0": sim.time, "steps0": steps0, "start": start}
         self._start = start
         bar = _Progress(sim.time, self.t_end, self.label, self.progress)
         gauge_dt = self.gauge_every or math.inf
@@ -374,12 +402,24 @@ class Runner:
             "mean_neighbors": s["mean_neighbors"],
             "time_share": {k[2:]: s[k] / max(wall, 1e-12) for k in
                            ("t_neighbors", "t_forces", "t_integrate", "t_filter", "t_damping")},
+            "segments": self._segments(),
             "output_s": self.output_s,
             "python_s": max(loop_wall - c_loop - self.output_s, 0.0),
             "files": {"pvd": os.path.basename(self.pv.pvd_path), "gauges": "gauges.csv",
                       "checkpoint": CHECKPOINT},
         }
         return RunResult(self.out_dir, header, self.rows, info, sim)
+
+
+def _earlier_segments(st, sim):
+    """Segments saved in the checkpoint; a checkpoint written before they were
+    recorded stands for one segment whose machine is not known."""
+    if st is None:
+        return []
+    if "segments" in st:
+        return st["segments"]
+    return [{"cpu": None, "threads": None, "t_from_s": 0.0, "t_to_s": sim.time,
+             "steps": sim.steps, "wall_s": st["wall_s"], "ns_per_particle_step_wall": None}]
 
 
 class _StopOnSignal:
