@@ -58,7 +58,7 @@ help:
 	@echo "  make test           C tests (Criterion) and Python tests (pytest)"
 	@echo "  make test-c         C tests only"
 	@echo "  make test-py        Python tests only"
-	@echo "  make test-extremes  the whole extremes suite, slow cases included (about an hour)"
+	@echo "  make test-extremes  the whole extremes suite, slow cases included (about 1 h at 624 ns per particle-step; scaled, about 6 h at 3,860)"
 	@echo "  make test-all       every test, slow ones included (test plus the slow variants and extremes)"
 	@echo "  make check-asan     C tests under AddressSanitizer + UBSan"
 	@echo "  make check-valgrind C tests under valgrind --error-exitcode=1"
