@@ -215,7 +215,7 @@ class Runner:
 
     def _segments(self):
         """The earlier parts of the run and this one up to now: where each ran,
-        how far and how fast (ns_per_particle_step is this part's only)."""
+        how far and how fast."""
         sim, seg = self.sim, self._segment
         steps = sim.steps - seg["steps0"]
         wall = wallclock.perf_counter() - seg["start"]
@@ -274,7 +274,6 @@ class Runner:
         start = wallclock.perf_counter()
         self._segments_before = _earlier_segments(st, sim)
         self._segment = {"cpu": _cpu_name(), "t0": sim.time, "steps0": steps0, "start": start}
-        self._start = start
         bar = _Progress(sim.time, self.t_end, self.label, self.progress)
         gauge_dt = self.gauge_every or math.inf
         out_dt = self.output_every or math.inf
@@ -323,7 +322,7 @@ class Runner:
 
     def _should_stop(self):
         if self._stop is None and self.max_wall is not None and \
-                wallclock.perf_counter() - self._start > self.max_wall:
+                wallclock.perf_counter() - self._segment["start"] > self.max_wall:
             self._stop = f"the wall-time limit of {self.max_wall:g} s"
         return self._stop is not None
 
@@ -381,6 +380,7 @@ class Runner:
         c_time = sum(s[k] for k in ("t_neighbors", "t_forces", "t_integrate", "t_filter",
                                     "t_damping"))
         loop_wall = wallclock.perf_counter() - start
+        segments = self._segments()
         c_loop = c_time - sum(stats0[k] for k in ("t_neighbors", "t_forces", "t_integrate",
                                                   "t_filter", "t_damping"))
         if s["max_mach"] > MACH_LIMIT:
@@ -392,7 +392,7 @@ class Runner:
             "particles": dict(b.counts, total=int(s["n"])),
             "steps": steps, "time_s": sim.time, "wall_s": wall, "threads": self.threads,
             "ns_per_particle_step": 1e9 * c_loop / max((steps - steps0) * s["n"], 1),
-            "ns_per_particle_step_wall": 1e9 * loop_wall / max((steps - steps0) * s["n"], 1),
+            "ns_per_particle_step_wall": segments[-1]["ns_per_particle_step_wall"],
             "max_mach": s["max_mach"], "max_density_error": s["max_density_error"],
             "excluded": int(s["n_excluded"]),
             "mass_kg_per_m": {"initial": self.mass0, "final": math.fsum(sim.particles.mass)},
@@ -402,7 +402,7 @@ class Runner:
             "mean_neighbors": s["mean_neighbors"],
             "time_share": {k[2:]: s[k] / max(wall, 1e-12) for k in
                            ("t_neighbors", "t_forces", "t_integrate", "t_filter", "t_damping")},
-            "segments": self._segments(),
+            "segments": segments,
             "output_s": self.output_s,
             "python_s": max(loop_wall - c_loop - self.output_s, 0.0),
             "files": {"pvd": os.path.basename(self.pv.pvd_path), "gauges": "gauges.csv",
