@@ -323,7 +323,7 @@ class Runner:
     def _should_stop(self):
         if self._stop is None and self.max_wall is not None and \
                 wallclock.perf_counter() - self._segment["start"] > self.max_wall:
-            self._stop = f"the wall-time limit of {self.max_wall:g} s"
+            self._stop = f"the wall-time limit of {self.max_wall:.1f} s"
         return self._stop is not None
 
     def _events(self, gauge_dt, out_dt):
