@@ -13,7 +13,9 @@ DEPTH = 0.45
 WAVE = regular(0.08, 1.5)
 LAMBDA = wavelength(WAVE, DEPTH)
 PAPER_LENGTH = 7.36  # puts the paper's node at x = 6.68 m a quarter wavelength from the wall
-COARSE_LENGTH = 1.5 * LAMBDA  # same standing-wave pattern, fewer particles
+# Same standing-wave pattern, fewer particles; but 1.5 wavelengths also makes the
+# general paddle resonant (sin kL = 0), so it grows here and beats at 7.36 m (README).
+COARSE_LENGTH = 1.5 * LAMBDA
 PERIODS = 15  # recorded after the reflection first returns to the paddle
 
 
