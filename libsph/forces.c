@@ -8,24 +8,69 @@
 typedef void (*pass_fn)(sph_sim *, double *, double *);
 
 /* pass_CLSXD: cubic, laminar, SPS, XSPH, density diffusion (0 or 1 each) */
-#define PASS_FN_(c, l, s, x, d) pass_##c##l##s##x##d
-#define PASS_FN(c, l, s, x, d) PASS_FN_(c, l, s, x, d)
-#define PASS_NAME PASS_FN(PASS_CUBIC, PASS_LAMINAR, PASS_SPS, PASS_XSPH, PASS_DDT)
-#include "forces_instances.inc"
-
+#define PASS_FN_(v, c, l, s, x, d) pass##v##_##c##l##s##x##d
+#define PASS_FN(v, c, l, s, x, d) PASS_FN_(v, c, l, s, x, d)
+#define PASS_NAME PASS_FN(PASS_AVX2, PASS_CUBIC, PASS_LAMINAR, PASS_SPS, PASS_XSPH, PASS_DDT)
 /* Indexed by 16 cubic + 8 laminar + 4 sps + 2 xsph + ddt. */
-#define PASS_ROW(c, l, s)                                                       \
-    PASS_FN(c, l, s, 0, 0), PASS_FN(c, l, s, 0, 1), PASS_FN(c, l, s, 1, 0),     \
-        PASS_FN(c, l, s, 1, 1)
-static const pass_fn passes[32] = {
-    PASS_ROW(0, 0, 0), PASS_ROW(0, 0, 1), PASS_ROW(0, 1, 0), PASS_ROW(0, 1, 1),
-    PASS_ROW(1, 0, 0), PASS_ROW(1, 0, 1), PASS_ROW(1, 1, 0), PASS_ROW(1, 1, 1),
-};
+#define PASS_ROW(v, c, l, s)                                                             \
+    PASS_FN(v, c, l, s, 0, 0), PASS_FN(v, c, l, s, 0, 1), PASS_FN(v, c, l, s, 1, 0),     \
+        PASS_FN(v, c, l, s, 1, 1)
+#define PASS_TABLE(v)                                                                    \
+    {PASS_ROW(v, 0, 0, 0), PASS_ROW(v, 0, 0, 1), PASS_ROW(v, 0, 1, 0), PASS_ROW(v, 0, 1, 1), \
+     PASS_ROW(v, 1, 0, 0), PASS_ROW(v, 1, 0, 1), PASS_ROW(v, 1, 1, 0), PASS_ROW(v, 1, 1, 1)}
+
+#define PASS_AVX2 0
+#include "forces_instances.inc"
+#undef PASS_AVX2
+static const pass_fn passes[32] = PASS_TABLE(0);
+
+/* The AVX2 loop is compiled for AVX2 and FMA whatever the target of the
+ * build, and chosen at run time when the CPU has them, so that a portable
+ * build is as fast as a native one. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SPH_HAVE_AVX2 1
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#include <immintrin.h>
+
+/* Sum and maximum of the eight lanes, always in the same order. */
+static inline float sph_hsum8(__m256 v)
+{
+    __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+    s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
+    return _mm_cvtss_f32(s);
+}
+
+static inline float sph_hmax8(__m256 v)
+{
+    __m128 s = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    s = _mm_max_ps(s, _mm_movehl_ps(s, s));
+    s = _mm_max_ss(s, _mm_shuffle_ps(s, s, 1));
+    return _mm_cvtss_f32(s);
+}
+
+#define PASS_AVX2 1
+#include "forces_instances.inc"
+#undef PASS_AVX2
+static const pass_fn passes_avx2[32] = PASS_TABLE(1);
+#pragma GCC pop_options
+#else
+#define SPH_HAVE_AVX2 0
+#endif
+
+static const pass_fn *pass_table(void)
+{
+#if SPH_HAVE_AVX2
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+        return passes_avx2;
+#endif
+    return passes;
+}
 
 void sph_sim_update_pressure(sph_sim *s)
 {
     const double rho0 = s->cfg.rho0, b = s->b;
-    double *isfluid = s->isfluid;
     long i;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static)
@@ -36,8 +81,6 @@ void sph_sim_update_pressure(sph_sim *s)
         s->p[i] = p;
         s->pr2[i] = p / (r * r);
         s->vol[i] = s->mass[i] / r;
-        if (isfluid)
-            isfluid[i] = s->kind[i] == SPH_FLUID ? 1.0 : 0.0;
     }
 }
 
@@ -90,6 +133,38 @@ static void extrapolate_walls(sph_sim *s)
     }
 }
 
+/* The single-precision neighbour data of the pair loop. Positions are taken
+ * relative to the domain centre, which halves their largest magnitude and so
+ * their rounding. */
+static void pack(sph_sim *s)
+{
+    const double xc = 0.5 * (s->cfg.xmin + s->cfg.xmax), zc = 0.5 * (s->cfg.zmin + s->cfg.zmax);
+    const int sps = s->cfg.sps, ddt = s->cfg.delta > 0.0;
+    float *restrict pk = s->pk, *restrict pq = s->pq;
+    long i;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static)
+#endif
+    for (i = 0; i < (long)s->n_active; ++i) {
+        float *p = pk + SPH_PK * i;
+        p[0] = (float)(s->x[i] - xc);
+        p[1] = (float)(s->z[i] - zc);
+        p[2] = (float)s->u[i];
+        p[3] = (float)s->w[i];
+        p[4] = (float)s->rho[i];
+        p[5] = (float)s->mass[i];
+        p[6] = (float)s->pr2[i];
+        p[7] = (float)s->vol[i];
+        if (sps || ddt) {
+            float *q = pq + SPH_PQ * i;
+            q[0] = sps ? (float)s->txx[i] : 0.0f;
+            q[1] = sps ? (float)s->txz[i] : 0.0f;
+            q[2] = sps ? (float)s->tzz[i] : 0.0f;
+            q[3] = s->kind[i] == SPH_FLUID ? 1.0f : 0.0f;
+        }
+    }
+}
+
 void sph_forces_pass(sph_sim *s)
 {
     const sph_config *c = &s->cfg;
@@ -100,7 +175,8 @@ void sph_forces_pass(sph_sim *s)
     size_t i, nf = 0;
     if (c->boundary == SPH_BOUNDARY_EXTRAPOLATED)
         extrapolate_walls(s);
-    passes[idx](s, &pairs, &ntrue);
+    pack(s);
+    pass_table()[idx](s, &pairs, &ntrue);
     if (c->sps) {
         /* the stresses just computed are used by the next pass */
         double *t;

@@ -9,54 +9,39 @@
  *   PASS_DDT      density diffusion between fluid particles (delta-SPH of
  *                 Molteni & Colagrossi 2009 with the hydrostatic correction
  *                 of Fourtakas et al. 2019)
- * Each particle gathers over its own list in list order, so the sums do not
- * depend on the thread count. Entries beyond 2h (the list skin) contribute
- * exactly zero through the clamped kernel factor instead of a branch. */
-
-#if PASS_SPS
-#define PASS_SIMD_SPS , gxx, gxz, gzx, gzz
-#else
-#define PASS_SIMD_SPS
-#endif
-#if PASS_XSPH
-#define PASS_SIMD_XSPH , cx, cz
-#else
-#define PASS_SIMD_XSPH
-#endif
-#if PASS_DDT
-#define PASS_SIMD_DDT , diff
-#else
-#define PASS_SIMD_DDT
-#endif
+ *   PASS_AVX2     the fluid neighbour loop in AVX2 (forces_avx2.inc)
+ * The pair terms are in single precision from the packed copies s->pk and
+ * s->pq (forces.c), the results stored in double. Each particle gathers over
+ * its own list in list order, so the sums do not depend on the thread count.
+ * Entries beyond 2h (the list skin) contribute exactly zero through the
+ * clamped kernel factor instead of a branch. */
 
 static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 {
     const long n = (long)s->n_active;
-    const double h = s->h, inv_h = 1.0 / s->h;
-    const double eta2 = 0.01 * h * h;
+    const float h = (float)s->h, inv_h = (float)(1.0 / s->h);
+    const float eta2 = 0.01f * h * h;
     const double g = s->cfg.g;
-    const double *restrict x = s->x, *restrict z = s->z;
-    const double *restrict u = s->u, *restrict w = s->w;
-    const double *restrict rho = s->rho, *restrict mass = s->mass;
-    const double *restrict pr2 = s->pr2;
+    const float *restrict pk = s->pk;
     const int32_t *restrict kind = s->kind;
     double *restrict dudt = s->dudt, *restrict dwdt = s->dwdt;
     double *restrict drhodt = s->drhodt, *restrict vsig = s->vsig;
 #if PASS_CUBIC
-    const double fk = 10.0 / (7.0 * SPH_PI * h * h * h * h); /* F prefactor */
-    const double wk = 10.0 / (7.0 * SPH_PI * h * h);         /* W prefactor */
+    const float fk = (float)(10.0 / (7.0 * SPH_PI * s->h * s->h * s->h * s->h)); /* F prefactor */
+    const float wk = (float)(10.0 / (7.0 * SPH_PI * s->h * s->h));               /* W prefactor */
 #else
-    const double fk = -35.0 / (4.0 * SPH_PI * h * h * h * h);
-    const double wk = 7.0 / (4.0 * SPH_PI * h * h);
+    const float fk = (float)(-35.0 / (4.0 * SPH_PI * s->h * s->h * s->h * s->h));
+    const float wk = (float)(7.0 / (4.0 * SPH_PI * s->h * s->h));
 #endif
 #if PASS_LAMINAR
-    const double visc = 4.0 * s->cfg.nu;
+    const float visc = (float)(4.0 * s->cfg.nu);
 #else
-    const double visc = 2.0 * s->cfg.alpha * s->c0 * h; /* alpha c0 mu / rho_ab */
+    const float visc = (float)(2.0 * s->cfg.alpha * s->c0 * s->h); /* alpha c0 mu / rho_ab */
+#endif
+#if PASS_SPS || PASS_DDT
+    const float *restrict pq = s->pq;
 #endif
 #if PASS_SPS
-    const double *restrict vol = s->vol;
-    const double *restrict txx = s->txx, *restrict txz = s->txz, *restrict tzz = s->tzz;
     double *restrict ntxx = s->ntxx, *restrict ntxz = s->ntxz, *restrict ntzz = s->ntzz;
     const double smag = (s->cfg.cs * s->cfg.dx) * (s->cfg.cs * s->cfg.dx);
     const double blin = s->cfg.ci * s->cfg.dx * s->cfg.dx;
@@ -66,11 +51,9 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     const double eps = s->cfg.xsph_eps;
 #endif
 #if PASS_DDT
-    const double *restrict dvol = s->vol;
-    const double *restrict isfluid = s->isfluid;
-    const double ddt = 2.0 * s->cfg.delta * h * s->c0;
+    const float ddt = (float)(2.0 * s->cfg.delta * s->h * s->c0);
     /* hydrostatic density gradient rho0 g / c0^2, removed from the diffusion */
-    const double ddt_hyd = s->cfg.rho0 * g / (s->c0 * s->c0);
+    const float ddt_hyd = (float)(s->cfg.rho0 * g / (s->c0 * s->c0));
 #endif
     const int dynamic = s->cfg.boundary == SPH_BOUNDARY_DYNAMIC;
     double pairs = 0.0, ntrue = 0.0;
@@ -83,26 +66,27 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     for (a = 0; a < n; ++a) {
         size_t cnt, k;
         const int32_t *restrict nbr = sph_neighbors_list(s->nb, (size_t)a, &cnt);
-        const double xa = x[a], za = z[a], ua = u[a], wa = w[a], ra = rho[a];
-        double drho = 0.0;
+        const float *pa_ = pk + SPH_PK * a;
+        const float xa = pa_[0], za = pa_[1], ua = pa_[2], wa = pa_[3], ra = pa_[4];
+        float drho = 0.0f;
         pairs += (double)cnt;
         if (kind[a] != SPH_FLUID) {
             /* dynamic boundary particle: continuity only; its list holds
              * fluid particles only (extrapolated walls have their density
              * already) */
             for (k = 0; k < (dynamic ? cnt : 0); ++k) {
-                const int32_t b = nbr[k];
-                const double dx = xa - x[b], dz = za - z[b];
-                const double q = sqrt(dx * dx + dz * dz) * inv_h;
+                const float *pb = pk + SPH_PK * nbr[k];
+                const float dx = xa - pb[0], dz = za - pb[1];
+                const float q = sqrtf(dx * dx + dz * dz) * inv_h;
 #if PASS_CUBIC
-                const double t2 = 2.0 - q > 0.0 ? 2.0 - q : 0.0;
-                const double f = q < 1.0 ? fk * (-3.0 + 2.25 * q) : -0.75 * fk * t2 * t2 / q;
+                const float t2 = 2.0f - q > 0.0f ? 2.0f - q : 0.0f;
+                const float f = q < 1.0f ? fk * (-3.0f + 2.25f * q) : -0.75f * fk * t2 * t2 / q;
 #else
-                const double t0 = 1.0 - 0.5 * q;
-                const double t = t0 > 0.0 ? t0 : 0.0;
-                const double f = fk * t * t * t;
+                const float t0 = 1.0f - 0.5f * q;
+                const float t = t0 > 0.0f ? t0 : 0.0f;
+                const float f = fk * t * t * t;
 #endif
-                drho += mass[b] * f * ((ua - u[b]) * dx + (wa - w[b]) * dz);
+                drho += pb[5] * f * ((ua - pb[2]) * dx + (wa - pb[3]) * dz); /* Eq. 6 */
             }
             drhodt[a] = drho;
             dudt[a] = 0.0;
@@ -117,65 +101,61 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
             continue;
         }
         {
-            const double pa = pr2[a];
-            double ax = 0.0, az = 0.0, vs = 0.0, nt = 0.0;
+            const float pa = pa_[6];
+            float ax = 0.0f, az = 0.0f, vs = 0.0f, nt = 0.0f;
 #if PASS_SPS
-            const double sxa = txx[a], sxza = txz[a], sza = tzz[a];
-            double gxx = 0.0, gxz = 0.0, gzx = 0.0, gzz = 0.0;
+            const float sxa = pq[SPH_PQ * a], sxza = pq[SPH_PQ * a + 1], sza = pq[SPH_PQ * a + 2];
+            float gxx = 0.0f, gxz = 0.0f, gzx = 0.0f, gzz = 0.0f;
 #endif
 #if PASS_XSPH
-            double cx = 0.0, cz = 0.0;
+            float cx = 0.0f, cz = 0.0f;
 #endif
 #if PASS_DDT
-            double diff = 0.0;
+            float diff = 0.0f;
 #endif
-#if defined(_OPENMP) && defined(__AVX2__)
-/* vectorised 4 wide from AVX2 on (GCC emulates the gathers on AMD Zen:
- * 1.8x faster than scalar there); on plain SSE2 the 2-wide loop with
- * emulated gathers is slower than the scalar one. Needs -fno-trapping-math
- * (Makefile) to if-convert the kernel's branches. */
-#pragma omp simd reduction(+ : ax, az, drho, nt PASS_SIMD_SPS PASS_SIMD_XSPH PASS_SIMD_DDT) reduction(max : vs)
-#endif
-            for (k = 0; k < cnt; ++k) {
-                const int32_t b = nbr[k];
-                const double dx = xa - x[b], dz = za - z[b];
-                const double r2 = dx * dx + dz * dz;
-                const double q = sqrt(r2) * inv_h;
-#if PASS_CUBIC
-                const double t2 = 2.0 - q > 0.0 ? 2.0 - q : 0.0;
-                const double f = q < 1.0 ? fk * (-3.0 + 2.25 * q)
-                                         : (q < 2.0 ? -0.75 * fk * t2 * t2 / q : 0.0);
-                const double on = q < 2.0 ? 1.0 : 0.0;
+#if PASS_AVX2
+#include "forces_avx2.inc"
 #else
-                const double t0 = 1.0 - 0.5 * q;
-                const double t = t0 > 0.0 ? t0 : 0.0;
-                const double f = fk * t * t * t;
-                const double on = t0 > 0.0 ? 1.0 : 0.0;
+            for (k = 0; k < cnt; ++k) {
+                const float *pb = pk + SPH_PK * nbr[k];
+                const float dx = xa - pb[0], dz = za - pb[1];
+                const float r2 = dx * dx + dz * dz;
+                const float q = sqrtf(r2) * inv_h;
+#if PASS_CUBIC
+                const float t2 = 2.0f - q > 0.0f ? 2.0f - q : 0.0f;
+                const float f = q < 1.0f ? fk * (-3.0f + 2.25f * q)
+                                         : (q < 2.0f ? -0.75f * fk * t2 * t2 / q : 0.0f);
+                const float on = q < 2.0f ? 1.0f : 0.0f;
+#else
+                const float t0 = 1.0f - 0.5f * q;
+                const float t = t0 > 0.0f ? t0 : 0.0f;
+                const float f = fk * t * t * t;
+                const float on = t0 > 0.0f ? 1.0f : 0.0f;
 #endif
-                const double fx = f * dx, fz = f * dz;
-                const double mb = mass[b], rb = rho[b];
-                const double dux = ua - u[b], duz = wa - w[b];
-                const double udr = dux * dx + duz * dz;
-                const double rs = ra + rb;
-                const double inv = 1.0 / (rs * (r2 + eta2));
-                const double pt = mb * (pa + pr2[b]);
+                const float fx = f * dx, fz = f * dz;
+                const float mb = pb[5], rb = pb[4];
+                const float dux = ua - pb[2], duz = wa - pb[3];
+                const float udr = dux * dx + duz * dz;
+                const float rs = ra + rb;
+                const float inv = 1.0f / (rs * (r2 + eta2));
+                const float pt = mb * (pa + pb[6]);
                 /* |h u.r / (r^2 + eta^2)| for the time-step limit */
-                const double mu = h * udr * rs * inv;
-                const double amu = (mu < 0.0 ? -mu : mu) * on;
-                ax -= pt * fx;
+                const float mu = h * udr * rs * inv;
+                const float amu = (mu < 0.0f ? -mu : mu) * on;
+                ax -= pt * fx; /* Eq. 8 */
                 az -= pt * fz;
-                drho += mb * (dux * fx + duz * fz);
+                drho += mb * (dux * fx + duz * fz); /* Eq. 6 */
 #if PASS_LAMINAR
                 {
                     /* Eq. 9: m_b 4 nu (r . grad W) / ((rho_a + rho_b) r^2) u_ab */
-                    const double lam = visc * mb * f * r2 * inv;
+                    const float lam = visc * mb * f * r2 * inv;
                     ax += lam * dux;
                     az += lam * duz;
                 }
 #else
                 {
                     /* Pi_ab = -alpha c0 mu_ab / rho_ab for approaching pairs */
-                    const double pi = udr < 0.0 ? -visc * udr * inv : 0.0;
+                    const float pi = udr < 0.0f ? -visc * udr * inv : 0.0f;
                     ax -= mb * pi * fx;
                     az -= mb * pi * fz;
                 }
@@ -186,15 +166,18 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
                 {
                     /* 2 V_b psi_ab r.gradW / (r^2 + eta^2), psi without the
                      * hydrostatic part, fluid-fluid pairs only */
-                    const double psi = (ra - rb) + ddt_hyd * dz;
-                    diff += isfluid[b] * dvol[b] * psi * f * r2 * rs * inv;
+                    const float *qb = pq + SPH_PQ * nbr[k];
+                    const float psi = (ra - rb) + ddt_hyd * dz;
+                    diff += qb[3] * pb[7] * psi * f * r2 * rs * inv;
                 }
 #endif
 #if PASS_SPS
                 {
-                    const double vb = vol[b];
-                    ax += mb * ((sxa + txx[b]) * fx + (sxza + txz[b]) * fz);
-                    az += mb * ((sxza + txz[b]) * fx + (sza + tzz[b]) * fz);
+                    /* Eq. 11: (tau_a / rho_a^2 + tau_b / rho_b^2) . grad W */
+                    const float *qb = pq + SPH_PQ * nbr[k];
+                    const float vb = pb[7];
+                    ax += mb * ((sxa + qb[0]) * fx + (sxza + qb[1]) * fz);
+                    az += mb * ((sxza + qb[1]) * fx + (sza + qb[2]) * fz);
                     gxx -= vb * dux * fx;
                     gxz -= vb * dux * fz;
                     gzx -= vb * duz * fx;
@@ -204,18 +187,19 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 #if PASS_XSPH
                 {
 #if PASS_CUBIC
-                    const double wab = q < 1.0 ? wk * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
-                                               : 0.25 * wk * t2 * t2 * t2;
+                    const float wab = q < 1.0f ? wk * (1.0f - 1.5f * q * q + 0.75f * q * q * q)
+                                               : 0.25f * wk * t2 * t2 * t2;
 #else
-                    const double wab = wk * t * t * t * t * (2.0 * q + 1.0);
+                    const float wab = wk * t * t * t * t * (2.0f * q + 1.0f);
 #endif
                     /* eps sum_b m_b / rho_ab (u_b - u_a) W_ab, rho_ab = rs / 2 */
-                    const double c = 2.0 * mb * wab * (r2 + eta2) * inv;
+                    const float c = 2.0f * mb * wab * (r2 + eta2) * inv;
                     cx -= c * dux;
                     cz -= c * duz;
                 }
 #endif
             }
+#endif
             dudt[a] = ax;
             dwdt[a] = az - g;
 #if PASS_DDT
@@ -228,11 +212,11 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
             {
                 /* Eq. 10 with S from the SPH velocity gradient; stored as
                  * tau / rho^2 for the next pass */
-                const double sxx = gxx, szz = gzz, sxz = 0.5 * (gxz + gzx);
+                const double sxx = gxx, szz = gzz, sxz = 0.5 * ((double)gxz + gzx);
                 const double s2 = 2.0 * (sxx * sxx + szz * szz + 2.0 * sxz * sxz);
                 const double nut = smag * sqrt(s2);
                 const double iso = (2.0 / 3.0) * (nut * (sxx + szz) + blin * s2);
-                const double ir = 1.0 / ra;
+                const double ir = 1.0 / s->rho[a];
                 ntxx[a] = (2.0 * nut * sxx - iso) * ir;
                 ntxz[a] = (2.0 * nut * sxz) * ir;
                 ntzz[a] = (2.0 * nut * szz - iso) * ir;
@@ -247,6 +231,3 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     *pairs_out = pairs;
     *true_out = ntrue;
 }
-#undef PASS_SIMD_SPS
-#undef PASS_SIMD_XSPH
-#undef PASS_SIMD_DDT

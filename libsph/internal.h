@@ -55,6 +55,8 @@ void sph_body_at(const sph_body *b, double t_now, double t, double *dx,
                  double *omega);
 
 #define SPH_PI 3.14159265358979323846
+#define SPH_PK 8
+#define SPH_PQ 4
 
 /* Shape of the kernel, W h^2 (0 for q >= 2), inline for the loops over
  * pairs; sph_kernel_w is the public form. */
@@ -96,17 +98,22 @@ struct sph_sim {
     /* Per-particle terms computed before a force pass. */
     double *pr2;  /* P / rho^2 */
     double *vol;  /* m / rho */
-    double *isfluid; /* 1 for fluid particles, 0 otherwise (density diffusion) */
     double *vsig; /* max_b |h u_ab . r_ab / (r_ab^2 + 0.01 h^2)| (time step) */
     /* SPS stress tau / rho^2 (xx, xz, zz) used by the next force pass, and
      * the one the current pass computes (swapped after the pass). Only
      * allocated with cfg.sps. */
     double *txx, *txz, *tzz, *ntxx, *ntxz, *ntzz;
+    /* Single-precision copies of what the pair loop reads of a neighbour,
+     * packed per particle so that one neighbour is one or two cache-line
+     * reads: pk = x, z (relative to the domain centre), u, w, rho, m, P/rho^2,
+     * m/rho; pq (SPS or density diffusion) = tau/rho^2 xx, xz, zz, fluid. */
+    float *pk, *pq;
     /* XSPH-corrected velocity, only allocated with cfg.xsph. */
     double *ux, *wx;
     /* Positions at the last neighbour-list build. */
     double *xref, *zref;
     int32_t *perm;
+    void *block; /* the one allocation holding all the arrays above (sim.c) */
 
     sph_neighbors *nb;
     int need_rebuild;

@@ -9,81 +9,75 @@
 
 #include "internal.h"
 
-/* The double arrays that hold particle state and follow a re-sort. The
- * optional ones (SPS) are NULL when their feature is off. */
-#define N_STATE_ARRAYS 15
-static void state_arrays(sph_sim *s, double **a[N_STATE_ARRAYS])
+/* Every per-particle array, with its element size (0: the feature that
+ * needs it is off, and it stays NULL). The first SPH_N_STATE hold state and
+ * follow a re-sort (sph_sim_rebuild); the rest are work arrays. */
+#define SPH_N_STATE 15
+#define SPH_N_ARRAYS 34
+static int particle_arrays(sph_sim *s, void **a[SPH_N_ARRAYS], size_t size[SPH_N_ARRAYS])
 {
-    a[0] = &s->x;    a[1] = &s->z;    a[2] = &s->u;   a[3] = &s->w;
-    a[4] = &s->rho;  a[5] = &s->p;    a[6] = &s->mass;
-    a[7] = &s->x0;   a[8] = &s->z0;   a[9] = &s->u0;  a[10] = &s->w0;
-    a[11] = &s->rho0;
-    a[12] = &s->txx; a[13] = &s->txz; a[14] = &s->tzz;
+    const size_t d = sizeof(double), sps = s->cfg.sps ? d : 0;
+    const size_t i4 = sizeof(int32_t);
+    void **ptr[SPH_N_ARRAYS] = {
+        (void **)&s->x,    (void **)&s->z,    (void **)&s->u,    (void **)&s->w,
+        (void **)&s->rho,  (void **)&s->p,    (void **)&s->mass, (void **)&s->x0,
+        (void **)&s->z0,   (void **)&s->u0,   (void **)&s->w0,   (void **)&s->rho0,
+        (void **)&s->txx,  (void **)&s->txz,  (void **)&s->tzz,
+        (void **)&s->dudt, (void **)&s->dwdt, (void **)&s->drhodt, (void **)&s->pr2,
+        (void **)&s->vol,  (void **)&s->vsig, (void **)&s->xref, (void **)&s->zref,
+        (void **)&s->ntxx, (void **)&s->ntxz, (void **)&s->ntzz, (void **)&s->ux,
+        (void **)&s->wx,   (void **)&s->pk,   (void **)&s->pq,
+        (void **)&s->kind, (void **)&s->body, (void **)&s->id, (void **)&s->perm};
+    const size_t sz[SPH_N_ARRAYS] = {
+        d, d, d, d, d, d, d, d, d, d, d, d, sps, sps, sps,
+        d, d, d, d, d, d, d, d, sps, sps, sps, s->cfg.xsph ? d : 0, s->cfg.xsph ? d : 0,
+        SPH_PK * sizeof(float), s->cfg.sps || s->cfg.delta > 0.0 ? SPH_PQ * sizeof(float) : 0,
+        i4, i4, i4, i4};
+    int k;
+    for (k = 0; k < SPH_N_ARRAYS; ++k) {
+        a[k] = ptr[k];
+        size[k] = sz[k];
+    }
+    return SPH_N_ARRAYS;
 }
 
-/* Work arrays whose content does not survive a re-sort. */
-#define N_WORK_ARRAYS 13
-static void work_arrays(sph_sim *s, double **a[N_WORK_ARRAYS])
-{
-    a[0] = &s->dudt; a[1] = &s->dwdt; a[2] = &s->drhodt;
-    a[3] = &s->pr2;  a[4] = &s->vol;  a[5] = &s->vsig;
-    a[6] = &s->xref; a[7] = &s->zref;
-    a[8] = &s->ntxx; a[9] = &s->ntxz; a[10] = &s->ntzz;
-    a[11] = &s->ux;
-    a[12] = &s->isfluid;
-}
-
-static int optional_array(const sph_sim *s, double **arr)
-{
-    return arr == &s->txx || arr == &s->txz || arr == &s->tzz || arr == &s->ntxx ||
-           arr == &s->ntxz || arr == &s->ntzz || arr == &s->ux || arr == &s->isfluid;
-}
-
-static int array_enabled(const sph_sim *s, double **arr)
-{
-    if (arr == &s->ux)
-        return s->cfg.xsph;
-    if (arr == &s->isfluid)
-        return s->cfg.delta > 0.0;
-    return !optional_array(s, arr) || s->cfg.sps;
-}
-
-/* Grows every array to hold cap particles; on failure the capacity stays. */
+/* Grows every array to hold cap particles; on failure the capacity stays.
+ * All arrays share one block, each starting 64 bytes further modulo 4 KiB
+ * than the one before: arrays allocated one by one are all page aligned
+ * alike, and a loop streaming a dozen of them then misses in the 8-way L1
+ * sets and stalls on 4K aliasing (measured: the integration loop took 12% of
+ * a flume step, 2% after). The old block is freed only on success. */
 static sph_status grow(sph_sim *s, size_t cap)
 {
-    double **st[N_STATE_ARRAYS], **wk[N_WORK_ARRAYS];
-    int32_t **ia[4];
-    int k;
+    void **arr[SPH_N_ARRAYS];
+    size_t size[SPH_N_ARRAYS], off[SPH_N_ARRAYS], total = 0;
+    const size_t page = 4096;
+    char *block;
+    int k, n;
     if (cap <= s->cap)
         return SPH_OK;
     if (cap > (size_t)INT32_MAX / 2)
         return sph_fail(s, SPH_ENOMEM, "%zu particles exceed the limit of %d", cap,
                         INT32_MAX / 2);
-    state_arrays(s, st);
-    work_arrays(s, wk);
-    ia[0] = &s->kind; ia[1] = &s->body; ia[2] = &s->id; ia[3] = &s->perm;
-    for (k = 0; k < N_STATE_ARRAYS + N_WORK_ARRAYS; ++k) {
-        double **arr = k < N_STATE_ARRAYS ? st[k] : wk[k - N_STATE_ARRAYS];
-        double *p;
-        if (!array_enabled(s, arr))
-            continue;
-        p = realloc(*arr, cap * sizeof **arr);
-        if (!p)
-            return sph_fail(s, SPH_ENOMEM, "out of memory for %zu particles", cap);
-        *arr = p;
+    n = particle_arrays(s, arr, size);
+    for (k = 0; k < n; ++k) {
+        off[k] = (total + page - 1) / page * page + 64 * (size_t)k;
+        if (size[k] && cap > (((size_t)-1) / 2 - off[k]) / size[k])
+            return sph_fail(s, SPH_ENOMEM, "%zu particles do not fit in memory", cap);
+        total = off[k] + cap * size[k];
     }
-    if (s->cfg.xsph) {
-        double *p = realloc(s->wx, cap * sizeof *s->wx);
-        if (!p)
-            return sph_fail(s, SPH_ENOMEM, "out of memory for %zu particles", cap);
-        s->wx = p;
+    block = malloc(total);
+    if (!block)
+        return sph_fail(s, SPH_ENOMEM, "out of memory for %zu particles (%.3g GB)", cap,
+                        1e-9 * (double)total);
+    for (k = 0; k < n; ++k) {
+        void *p = size[k] ? block + off[k] : NULL;
+        if (p && *arr[k] && s->cap)
+            memcpy(p, *arr[k], s->cap * size[k]);
+        *arr[k] = p;
     }
-    for (k = 0; k < 4; ++k) {
-        int32_t *p = realloc(*ia[k], cap * sizeof **ia[k]);
-        if (!p)
-            return sph_fail(s, SPH_ENOMEM, "out of memory for %zu particles", cap);
-        *ia[k] = p;
-    }
+    free(s->block);
+    s->block = block;
     s->cap = cap;
     return SPH_OK;
 }
@@ -125,21 +119,9 @@ sph_status sph_sim_create(sph_sim **out, const sph_config *cfg)
 
 void sph_sim_free(sph_sim *s)
 {
-    double **st[N_STATE_ARRAYS], **wk[N_WORK_ARRAYS];
-    int k;
     if (!s)
         return;
-    state_arrays(s, st);
-    work_arrays(s, wk);
-    for (k = 0; k < N_STATE_ARRAYS; ++k)
-        free(*st[k]);
-    for (k = 0; k < N_WORK_ARRAYS; ++k)
-        free(*wk[k]);
-    free(s->wx);
-    free(s->kind);
-    free(s->body);
-    free(s->id);
-    free(s->perm);
+    free(s->block);
     free(s->bodies);
     free(s->stage);
     sph_neighbors_free(s->nb);
@@ -491,7 +473,8 @@ static double best_skin(const sph_sim *s)
 
 sph_status sph_sim_rebuild(sph_sim *s)
 {
-    double **st[N_STATE_ARRAYS];
+    void **arr[SPH_N_ARRAYS];
+    size_t size[SPH_N_ARRAYS];
     const double t0 = sph_wtime();
     size_t i, n_inside;
     int identity = 1;
@@ -504,10 +487,10 @@ sph_status sph_sim_rebuild(sph_sim *s)
     if (!identity) {
         /* dudt is dead until the next force pass: use it as scratch */
         int k;
-        state_arrays(s, st);
-        for (k = 0; k < N_STATE_ARRAYS; ++k)
-            if (*st[k])
-                permute_double(*st[k], s->dudt, s->perm, s->n);
+        particle_arrays(s, arr, size);
+        for (k = 0; k < SPH_N_STATE; ++k)
+            if (*arr[k])
+                permute_double(*(double **)arr[k], s->dudt, s->perm, s->n);
         permute_int(s->kind, s->dudt, s->perm, s->n);
         permute_int(s->body, s->dudt, s->perm, s->n);
         permute_int(s->id, s->dudt, s->perm, s->n);

@@ -68,9 +68,11 @@ Test(forces, momentum_conserved_in_fluid_patch)
                     pz += v.mass[i] * (r.dwdt[i] + cfg.g);
                     scale += v.mass[i] * (fabs(r.dudt[i]) + fabs(r.dwdt[i] + cfg.g));
                 }
-                /* every pair term is antisymmetric; what remains is rounding of
-                 * sums of ~1e5 terms: 1e-12 of the total magnitude */
-                cr_assert(fabs(px) < 1e-12 * scale && fabs(pz) < 1e-12 * scale,
+                /* every pair term is antisymmetric up to the single-precision
+                 * rounding of its factors (relative 6e-8, random in sign);
+                 * over ~1e5 terms they leave under 1e-7 of the total magnitude
+                 * (measured: 2e-9) */
+                cr_assert(fabs(px) < 1e-7 * scale && fabs(pz) < 1e-7 * scale,
                           "kernel %d visc %d sps %d: sum m a = (%g, %g), scale %g", kernel,
                           visc, sps, px, pz, scale);
                 cr_assert(scale > 0.0, "forces are not all zero");
