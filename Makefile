@@ -31,8 +31,9 @@ HDR  = $(wildcard include/sph/*.h) $(wildcard libsph/*.h libsph/*.inc)
 LIBA = $(BUILD)/libsph.a
 LIBSO = $(BUILD)/libsph.so
 
-TEST_SRC = $(filter-out tests_c/link_example.c,$(wildcard tests_c/*.c))
+TEST_SRC = $(filter-out tests_c/link_example.c tests_c/absorbing_flume.c,$(wildcard tests_c/*.c))
 TEST_BIN = $(BUILD)/tests_c/run_tests
+FLUME_BIN = $(BUILD)/tests_c/absorbing_flume
 
 VENV   = .venv
 PY     = $(VENV)/bin/python
@@ -105,8 +106,15 @@ $(TEST_BIN): $(TEST_SRC) tests_c/helpers.h $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(filter-out -pedantic -std=c99,$(CFLAGS)) -std=gnu99 $(SAN) -Itests_c -o $@ $(TEST_SRC) $(LIBA) -lcriterion $(LDLIBS)
 
-test-c: $(TEST_BIN)
+# the absorbing flume in C alone (tests_c/absorbing_flume.c); also the C
+# side of make bench
+$(FLUME_BIN): tests_c/absorbing_flume.c $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) -o $@ $< $(LIBA) $(LDLIBS)
+
+test-c: $(TEST_BIN) $(FLUME_BIN)
 	OMP_NUM_THREADS=1 $(TEST_BIN) --jobs 2
+	$(FLUME_BIN) 2000 50 1
 
 check-asan:
 	$(MAKE) BUILD=build-asan OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" build-asan/tests_c/run_tests

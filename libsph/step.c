@@ -209,26 +209,35 @@ static void save_state(sph_sim *s)
  * (plus the XSPH correction). */
 static void stage_fluid(sph_sim *s, double dt, double dtu)
 {
+    /* local restrict pointers: through s, every store could alias the
+     * handle, and the loop would reload each array pointer per particle */
     const int xsph = s->cfg.xsph;
+    const int32_t *restrict kind = s->kind;
+    const double *restrict x0 = s->x0, *restrict z0 = s->z0, *restrict u0 = s->u0;
+    const double *restrict w0 = s->w0, *restrict rho0 = s->rho0;
+    const double *restrict dudt = s->dudt, *restrict dwdt = s->dwdt;
+    const double *restrict drhodt = s->drhodt, *restrict ux = s->ux, *restrict wx = s->wx;
+    double *restrict x = s->x, *restrict z = s->z, *restrict u = s->u, *restrict w = s->w;
+    double *restrict rho = s->rho;
     long i;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         double vx, vz;
-        if (s->kind[i] != SPH_FLUID)
+        if (kind[i] != SPH_FLUID)
             continue;
-        vx = s->u0[i] + dtu * s->dudt[i];
-        vz = s->w0[i] + dtu * s->dwdt[i];
+        vx = u0[i] + dtu * dudt[i];
+        vz = w0[i] + dtu * dwdt[i];
         if (xsph) {
-            vx += s->ux[i];
-            vz += s->wx[i];
+            vx += ux[i];
+            vz += wx[i];
         }
-        s->x[i] = s->x0[i] + dt * vx;
-        s->z[i] = s->z0[i] + dt * vz;
-        s->u[i] = s->u0[i] + dt * s->dudt[i];
-        s->w[i] = s->w0[i] + dt * s->dwdt[i];
-        s->rho[i] = s->rho0[i] + dt * s->drhodt[i];
+        x[i] = x0[i] + dt * vx;
+        z[i] = z0[i] + dt * vz;
+        u[i] = u0[i] + dt * dudt[i];
+        w[i] = w0[i] + dt * dwdt[i];
+        rho[i] = rho0[i] + dt * drhodt[i];
     }
 }
 
@@ -393,6 +402,49 @@ sph_status sph_sim_step(sph_sim *s)
         s->t_filter += sph_wtime() - t0;
     }
     sph_sim_update_pressure(s);
+    return SPH_OK;
+}
+
+sph_status sph_sim_step_paddles(sph_sim *s, size_t n, const int32_t *bodies,
+                                const double *vx, const double *x_probe, double threshold,
+                                double *dx_out, double *z_out, double *dt_out)
+{
+    sph_status st;
+    size_t k;
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_step_paddles: sim is NULL");
+    sph_clear_error(s);
+    if (n > 0 && (!bodies || !x_probe || !dx_out || !z_out))
+        return sph_fail(s, SPH_EINVAL,
+                        "sph_sim_step_paddles: bodies, x_probe, dx_out and z_out are "
+                        "required for %zu paddles", n);
+    if (!(threshold > 0.0 && threshold < 1.0))
+        return sph_fail(s, SPH_EINVAL, "gauge threshold %g must be in (0, 1)", threshold);
+    for (k = 0; k < n; ++k) {
+        if (bodies[k] < 0 || (size_t)bodies[k] >= s->nbodies)
+            return sph_fail(s, SPH_EINVAL, "body %d does not exist (%zu bodies)",
+                            (int)bodies[k], s->nbodies);
+        if (!isfinite(x_probe[k]))
+            return sph_fail(s, SPH_EINVAL, "paddle %zu probe x %g is not finite", k,
+                            x_probe[k]);
+    }
+    for (k = 0; vx && k < n; ++k)
+        if (!isnan(vx[k])) {
+            st = sph_sim_set_body_velocity(s, bodies[k], vx[k], 0.0, 0.0);
+            if (st)
+                return st;
+        }
+    st = sph_sim_step(s);
+    if (st)
+        return st;
+    for (k = 0; k < n; ++k) {
+        const sph_body *b = &s->bodies[bodies[k]];
+        double z;
+        dx_out[k] = b->dx;
+        z_out[k] = sph_gauge_eta(s, x_probe[k] + b->dx, threshold, &z) == SPH_OK ? z : NAN;
+    }
+    if (dt_out)
+        *dt_out = s->dt_last;
     return SPH_OK;
 }
 

@@ -131,6 +131,18 @@ sph_status sph_sim_sort(sph_sim *sim);
  * state (positions, velocities, fluid densities) is left as it was. */
 sph_status sph_sim_step(sph_sim *sim);
 
+/* One step of a flume whose paddles are driven by feedback, in one call:
+ * sets the velocity of body bodies[k] to (vx[k], 0, 0) (a NaN keeps its
+ * velocity), takes one step, then writes each body's displacement to
+ * dx_out[k] and the free-surface height (sph_gauge_eta with threshold) on
+ * the line x = x_probe[k] + dx_out[k] to z_out[k] (NaN where no fluid is
+ * found there), and the step's length to *dt_out. On a failure of the step
+ * nothing is written. */
+sph_status sph_sim_step_paddles(sph_sim *sim, size_t n, const int32_t *bodies,
+                                const double *vx, const double *x_probe,
+                                double threshold, double *dx_out, double *z_out,
+                                double *dt_out);
+
 /* Fails as sph_sim_step would (SPH_EDT: a fixed dt above the stability limit
  * of the present state) without advancing: a driver calls it before writing
  * any output, so that a bad dt leaves no files behind. */

@@ -250,6 +250,9 @@ class Runner:
         self.ctl = [AbsorbingController(p, st["controllers"][i] if st else None)
                     for i, p in enumerate(absorbing)]
         self.since_feedback = st["since_feedback"] if st else 0
+        self._fb = None  # (dt, displacements, face heights) for the next feedback step
+        self._fb_bodies = [c.p.body for c in self.ctl]
+        self._fb_probes = [c.p.x + 2.0 * _smoothing(b) for c in self.ctl]
         return st
 
     def run(self, resume=None):
@@ -354,20 +357,31 @@ class Runner:
             self.feedback_step()
 
     def feedback_step(self):
-        """One step with the absorbing paddles' velocities from Eq. 26."""
+        """One step with the absorbing paddles' velocities from Eq. 26: one call
+        into libsph sets them, steps and reads the face elevations that the
+        next step's command needs."""
         sim, b = self.sim, self.built
-        dt = sim.stats()["last_dt"] or b.config.get("dt", 0.0)
-        for c in self.ctl:
-            p = c.p
-            if self.since_feedback % p.every == 0:
-                st = sim.body_state(p.body)
+        if self._fb is None:  # a new or resumed run: read the state once
+            dt = sim.stats()["last_dt"] or b.config.get("dt", 0.0)
+            dxs, etas = [], []
+            for c in self.ctl:
+                st = sim.body_state(c.p.body)
                 try:
-                    eta = sim.surface(p.x + st["dx"] + 2.0 * _smoothing(b)) - b.level
+                    z = sim.surface(c.p.x + st["dx"] + 2.0 * _smoothing(b))
                 except SphNoFluidError:
-                    eta = 0.0
-                u = c.command(sim.time, st["dx"], eta, dt * p.every)
-                sim.set_body_velocity(p.body, u)
-        sim.step()
+                    z = math.nan
+                dxs.append(st["dx"])
+                etas.append(z)
+            self._fb = (dt, dxs, etas)
+        dt, dxs, zs = self._fb
+        vx = []
+        for c, dx, z in zip(self.ctl, dxs, zs):
+            if self.since_feedback % c.p.every == 0:
+                eta = 0.0 if math.isnan(z) else z - b.level
+                vx.append(c.command(sim.time, dx, eta, dt * c.p.every))
+            else:
+                vx.append(math.nan)
+        self._fb = sim.step_paddles(self._fb_bodies, vx, self._fb_probes)
         self.since_feedback += 1
 
     def _finish(self, stats0, steps0, start):

@@ -176,6 +176,20 @@ class Simulation:
     def step(self):
         self._check(lib.sph_sim_step(self._h))
 
+    def step_paddles(self, bodies, vx, x_probe, threshold=0.5):
+        """One step with feedback-driven paddles in one call into libsph: sets
+        each body's velocity vx[k] (NaN: keeps it), steps, and returns (dt,
+        displacements, surface heights at x_probe[k] + displacement, NaN where
+        there is no fluid), the last two as lists."""
+        n = len(bodies)
+        b = ffi.new("int32_t[]", [int(k) for k in bodies])
+        v = ffi.new("double[]", [float(u) for u in vx])
+        xp = ffi.new("double[]", [float(x) for x in x_probe])
+        dx, z, dt = ffi.new("double[]", n), ffi.new("double[]", n), ffi.new("double *")
+        self._check(lib.sph_sim_step_paddles(self._h, n, b, v, xp, float(threshold), dx, z,
+                                             dt))
+        return dt[0], list(dx), list(z)
+
     def check_dt(self):
         """Raises SphTimeStepError, as step() would, if a fixed dt is above the
         stability limit of the present state; takes no step."""
