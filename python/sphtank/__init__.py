@@ -9,7 +9,16 @@
     result = st.run(scene, "out/my_flume", t_end=8.0)
     print(st.analysis.zero_crossing(result.t, result.column("eta_x2.00"), t0=5.0))
 """
-from . import analysis, waves  # noqa: F401
+import os as _os
+
+# OpenMP threads that wait at a barrier spin for 300 000 rounds by default
+# (libgomp): with another process on the cores, two 2-thread runs side by
+# side then took 19x the time of one, and a 2-thread run beside one busy core
+# was slower than on one thread. 300 rounds keep the speed alone and give
+# the fair share when shared (docs/performance.md). Set before libgomp loads.
+_os.environ.setdefault("GOMP_SPINCOUNT", "300")
+
+from . import analysis, waves  # noqa: F401,E402
 from ._lib import (SphError, SphInvalidError, SphIOError, SphMemoryError,  # noqa: F401
                    SphNoFluidError, SphStateError, SphTimeStepError, SphUnstableError,
                    version)
