@@ -38,10 +38,17 @@ sph_config sph_config_default(void)
     return c;
 }
 
-double sph_config_h(const sph_config *cfg) { return cfg->coefh * sqrt(2.0) * cfg->dx; }
+double sph_config_h(const sph_config *cfg)
+{
+    if (!cfg)
+        return NAN;
+    return cfg->coefh * sqrt(2.0) * cfg->dx;
+}
 
 int sph_config_wall_layers(const sph_config *cfg)
 {
+    if (!cfg)
+        return 0;
     /* layer m lies (m + 1) dx from the first fluid layer; 1e-9 keeps a layer
      * exactly at 2h (where the kernel vanishes) out */
     const int n = (int)floor(2.0 * cfg->coefh * sqrt(2.0) - 1e-9);
@@ -50,11 +57,15 @@ int sph_config_wall_layers(const sph_config *cfg)
 
 double sph_config_c0(const sph_config *cfg)
 {
+    if (!cfg)
+        return NAN;
     return cfg->coefsound * sqrt(cfg->g * cfg->depth);
 }
 
 double sph_config_b(const sph_config *cfg)
 {
+    if (!cfg)
+        return NAN;
     const double c0 = sph_config_c0(cfg);
     return c0 * c0 * cfg->rho0 / 7.0;
 }

@@ -6,6 +6,8 @@
 
 double sph_damping_factor(const sph_damping_zone *zn, double x, double dt)
 {
+    if (!zn)
+        return NAN;
     const double len = fabs(zn->x_end - zn->x_start);
     const double s = zn->x_end >= zn->x_start ? x - zn->x_start : zn->x_start - x;
     double f;
@@ -19,6 +21,8 @@ double sph_damping_factor(const sph_damping_zone *zn, double x, double dt)
 
 sph_status sph_damping_add(sph_sim *s, const sph_damping_zone *zn)
 {
+    if (!s || !zn)
+        return sph_fail(NULL, SPH_EINVAL, "sph_damping_add: sim, zone must not be NULL");
     sph_clear_error(s);
     if (!zn)
         return sph_fail(s, SPH_EINVAL, "damping zone is NULL");
@@ -36,10 +40,17 @@ sph_status sph_damping_add(sph_sim *s, const sph_damping_zone *zn)
     return SPH_OK;
 }
 
-size_t sph_damping_count(const sph_sim *s) { return s->nzones; }
+size_t sph_damping_count(const sph_sim *s)
+{
+    if (!s)
+        return 0;
+    return s->nzones;
+}
 
 sph_status sph_damping_get(const sph_sim *s, size_t i, sph_damping_zone *out)
 {
+    if (!s || !out)
+        return sph_fail(NULL, SPH_EINVAL, "sph_damping_get: sim, out must not be NULL");
     if (i >= s->nzones)
         return sph_fail(NULL, SPH_EINVAL, "damping zone %zu does not exist (%zu zones)", i,
                         s->nzones);

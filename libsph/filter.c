@@ -93,6 +93,8 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
 
 sph_status sph_filter_apply(sph_sim *s, int type, size_t *n_fallback)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_filter_apply: sim must not be NULL");
     sph_status st;
     sph_clear_error(s);
     if (type != SPH_FILTER_NONE && type != SPH_FILTER_SHEPARD && type != SPH_FILTER_MLS)

@@ -214,6 +214,8 @@ double sph_forces_dt_limit(const sph_sim *s)
 
 sph_status sph_forces_compute(sph_sim *s)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_forces_compute: sim must not be NULL");
     sph_status st;
     sph_clear_error(s);
     if (s->n == 0)
@@ -228,6 +230,8 @@ sph_status sph_forces_compute(sph_sim *s)
 
 void sph_forces_rates(const sph_sim *s, sph_rates *out)
 {
+    if (!s || !out)
+        return;
     out->n = s->n_active;
     out->dudt = s->dudt;
     out->dwdt = s->dwdt;

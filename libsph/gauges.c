@@ -45,6 +45,8 @@ static sph_status ready(sph_sim *s)
 
 double sph_gauge_fluid_fraction(sph_sim *s, double x, double z)
 {
+    if (!s)
+        return NAN;
     if (ready(s))
         return NAN;
     return gather(s, x, z, 0).vw;
@@ -82,6 +84,8 @@ static int column_top(const sph_sim *s, double x, double *ztop)
 
 sph_status sph_gauge_eta(sph_sim *s, double x, double threshold, double *z_surface)
 {
+    if (!s || !z_surface)
+        return sph_fail(NULL, SPH_EINVAL, "sph_gauge_eta: sim, z_surface must not be NULL");
     const double h = s->h, step = 0.25 * h;
     double ztop = 0.0, zhi, zlo, flo;
     int k;
@@ -125,6 +129,8 @@ sph_status sph_gauge_eta(sph_sim *s, double x, double threshold, double *z_surfa
 sph_status sph_gauge_probe(sph_sim *s, double x, double z, double *p, double *u,
                            double *w)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_gauge_probe: sim must not be NULL");
     moments m;
     if (!(isfinite(x) && isfinite(z)))
         return sph_fail(NULL, SPH_EINVAL, "probe position (%g, %g) is not finite", x, z);

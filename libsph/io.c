@@ -308,11 +308,15 @@ static sph_status write_file(const sph_sim *s, const char *path, const char *met
 
 sph_status sph_io_write_snapshot(const sph_sim *s, const char *path, const char *meta)
 {
+    if (!s || !path)
+        return sph_fail(NULL, SPH_EINVAL, "sph_io_write_snapshot: sim, path must not be NULL");
     return write_file(s, path, meta, 0);
 }
 
 sph_status sph_io_write_checkpoint(const sph_sim *s, const char *path, const char *meta)
 {
+    if (!s || !path)
+        return sph_fail(NULL, SPH_EINVAL, "sph_io_write_checkpoint: sim, path must not be NULL");
     return write_file(s, path, meta, 1);
 }
 
@@ -481,6 +485,8 @@ static sph_status read_into(sph_sim *s, hid_t f, const char *path, char **meta)
 
 sph_status sph_io_read_checkpoint(sph_sim **out, const char *path, char **meta)
 {
+    if (!out || !path)
+        return sph_fail(NULL, SPH_EINVAL, "sph_io_read_checkpoint: out, path must not be NULL");
     quiet q;
     hid_t f;
     sph_config cfg;

@@ -26,6 +26,8 @@ struct sph_neighbors {
 sph_status sph_neighbors_create(sph_neighbors **out, double xmin, double zmin,
                                 double xmax, double zmax, double radius)
 {
+    if (!out)
+        return sph_fail(NULL, SPH_EINVAL, "sph_neighbors_create: out must not be NULL");
     sph_neighbors *nb;
     double ncx, ncz;
     *out = NULL;
@@ -77,16 +79,30 @@ void sph_neighbors_free(sph_neighbors *nb)
     free(nb);
 }
 
-double sph_neighbors_radius(const sph_neighbors *nb) { return nb->radius; }
+double sph_neighbors_radius(const sph_neighbors *nb)
+{
+    if (!nb)
+        return NAN;
+    return nb->radius;
+}
 
 void sph_neighbors_set_radius(sph_neighbors *nb, double radius)
 {
+    if (!nb)
+        return;
     nb->radius = radius > 0.0 && radius < nb->cs ? radius : nb->cs;
 }
-double sph_neighbors_cell_size(const sph_neighbors *nb) { return nb->cs; }
+double sph_neighbors_cell_size(const sph_neighbors *nb)
+{
+    if (!nb)
+        return NAN;
+    return nb->cs;
+}
 
 void sph_neighbors_grid_size(const sph_neighbors *nb, long *ncx, long *ncz)
 {
+    if (!nb || !ncx || !ncz)
+        return;
     *ncx = nb->ncx;
     *ncz = nb->ncz;
 }
@@ -94,6 +110,8 @@ void sph_neighbors_grid_size(const sph_neighbors *nb, long *ncx, long *ncz)
 void sph_neighbors_cell_of(const sph_neighbors *nb, double x, double z, long *cx,
                            long *cz)
 {
+    if (!nb || !cx || !cz)
+        return;
     *cx = (long)floor((x - nb->xmin) / nb->cs);
     *cz = (long)floor((z - nb->zmin) / nb->cs);
 }
@@ -133,6 +151,8 @@ sph_status sph_neighbors_sort(sph_neighbors *nb, size_t n, const double *x,
                               const double *z, const int32_t *kind,
                               int32_t *perm, size_t *n_inside)
 {
+    if (!nb || !x || !z || !perm || !n_inside)
+        return sph_fail(NULL, SPH_EINVAL, "sph_neighbors_sort: nb, x, z, perm, n_inside must not be NULL");
     const size_t nc = nb->ncells;
     size_t i, c, acc;
     if (n > (size_t)INT32_MAX)
@@ -164,6 +184,8 @@ sph_status sph_neighbors_sort(sph_neighbors *nb, size_t n, const double *x,
 void sph_neighbors_row_range(const sph_neighbors *nb, long cz, long cx0, long cx1,
                              size_t *begin, size_t *end)
 {
+    if (!nb || !begin || !end)
+        return;
     size_t row;
     *begin = *end = 0;
     if (cz < 0 || cz >= nb->ncz)
@@ -215,6 +237,8 @@ static size_t scan_point(const sph_neighbors *nb, size_t i, const double *x,
 sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
                                const double *z, const int32_t *kind, int mode)
 {
+    if (!nb || !x || !z)
+        return sph_fail(NULL, SPH_EINVAL, "sph_neighbors_build: nb, x, z must not be NULL");
     long i;
     size_t k;
     if (mode != SPH_NEIGHBORS_ALL && mode != SPH_NEIGHBORS_SOLID_FLUID)
@@ -250,8 +274,15 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
 
 const int32_t *sph_neighbors_list(const sph_neighbors *nb, size_t i, size_t *count)
 {
+    if (!nb || !count)
+        return NULL;
     *count = nb->offsets[i + 1] - nb->offsets[i];
     return nb->list + nb->offsets[i];
 }
 
-size_t sph_neighbors_total(const sph_neighbors *nb) { return nb->total; }
+size_t sph_neighbors_total(const sph_neighbors *nb)
+{
+    if (!nb)
+        return 0;
+    return nb->total;
+}

@@ -130,10 +130,17 @@ void sph_sim_free(sph_sim *s)
 
 const char *sph_sim_last_error(const sph_sim *s) { return s ? s->err : ""; }
 
-void sph_sim_config(const sph_sim *s, sph_config *out) { *out = s->cfg; }
+void sph_sim_config(const sph_sim *s, sph_config *out)
+{
+    if (!s || !out)
+        return;
+    *out = s->cfg;
+}
 
 sph_status sph_sim_add_body(sph_sim *s, double xc, double zc, int32_t *id)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_add_body: sim must not be NULL");
     sph_clear_error(s);
     if (!(isfinite(xc) && isfinite(zc)))
         return sph_fail(s, SPH_EINVAL, "body centre (%g, %g) must be finite", xc, zc);
@@ -160,7 +167,12 @@ sph_status sph_sim_add_body(sph_sim *s, double xc, double zc, int32_t *id)
     return SPH_OK;
 }
 
-size_t sph_sim_body_count(const sph_sim *s) { return s->nbodies; }
+size_t sph_sim_body_count(const sph_sim *s)
+{
+    if (!s)
+        return 0;
+    return s->nbodies;
+}
 
 static sph_status check_body(sph_sim *s, int32_t body)
 {
@@ -173,6 +185,8 @@ static sph_status check_body(sph_sim *s, int32_t body)
 sph_status sph_sim_set_body_velocity(sph_sim *s, int32_t body, double vx, double vz,
                                      double omega)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_set_body_velocity: sim must not be NULL");
     sph_body *b;
     sph_clear_error(s);
     if (check_body(s, body))
@@ -200,6 +214,8 @@ sph_status sph_sim_set_body_velocity(sph_sim *s, int32_t body, double vx, double
 
 sph_status sph_sim_set_body_motion(sph_sim *s, int32_t body, const sph_motion *m)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_set_body_motion: sim must not be NULL");
     sph_body *b;
     double dx, dz, ang;
     sph_clear_error(s);
@@ -233,6 +249,8 @@ sph_status sph_sim_set_body_motion(sph_sim *s, int32_t body, const sph_motion *m
 
 sph_status sph_sim_body_state(const sph_sim *s, int32_t body, sph_body_state *out)
 {
+    if (!s || !out)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_body_state: sim, out must not be NULL");
     const sph_body *b;
     if (body < 0 || (size_t)body >= s->nbodies)
         return sph_fail(NULL, SPH_EINVAL, "body %d does not exist (%zu bodies)", (int)body,
@@ -256,6 +274,8 @@ static int inside(const sph_config *c, double x, double z)
 
 sph_status sph_sim_reserve(sph_sim *s, size_t n)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_reserve: sim must not be NULL");
     sph_clear_error(s);
     return grow(s, n);
 }
@@ -265,6 +285,8 @@ sph_status sph_sim_add_particles(sph_sim *s, size_t n, const double *x,
                                  const double *rho, const double *mass,
                                  const int32_t *kind, const int32_t *body)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_add_particles: sim must not be NULL");
     size_t i, base = s->n;
     const double dx2 = s->cfg.dx * s->cfg.dx;
     sph_status st;
@@ -330,6 +352,8 @@ sph_status sph_sim_add_particles(sph_sim *s, size_t n, const double *x,
 
 sph_status sph_sim_set_hydrostatic(sph_sim *s, double z_surface, int set_mass)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_set_hydrostatic: sim must not be NULL");
     size_t i;
     const double dx2 = s->cfg.dx * s->cfg.dx;
     sph_clear_error(s);
@@ -352,6 +376,8 @@ sph_status sph_sim_set_hydrostatic(sph_sim *s, double z_surface, int set_mass)
 
 void sph_sim_particles(sph_sim *s, sph_particles *v)
 {
+    if (!s || !v)
+        return;
     v->n = s->n;
     v->n_active = s->n_active;
     v->x = s->x;
@@ -366,11 +392,23 @@ void sph_sim_particles(sph_sim *s, sph_particles *v)
     v->id = s->id;
 }
 
-double sph_sim_time(const sph_sim *s) { return s->t; }
-long sph_sim_step_count(const sph_sim *s) { return s->step; }
+double sph_sim_time(const sph_sim *s)
+{
+    if (!s)
+        return NAN;
+    return s->t;
+}
+long sph_sim_step_count(const sph_sim *s)
+{
+    if (!s)
+        return -1;
+    return s->step;
+}
 
 void sph_sim_stats(const sph_sim *s, sph_stats *o)
 {
+    if (!s || !o)
+        return;
     size_t i;
     memset(o, 0, sizeof *o);
     o->steps = s->step;
@@ -403,7 +441,12 @@ void sph_sim_stats(const sph_sim *s, sph_stats *o)
     o->t_damping = s->t_damping;
 }
 
-const char *sph_sim_exclusion_report(const sph_sim *s) { return s->excl; }
+const char *sph_sim_exclusion_report(const sph_sim *s)
+{
+    if (!s)
+        return "";
+    return s->excl;
+}
 
 void sph_set_num_threads(int n)
 {
@@ -517,6 +560,8 @@ sph_status sph_sim_rebuild(sph_sim *s)
 
 sph_status sph_sim_sort(sph_sim *s)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_sort: sim must not be NULL");
     sph_clear_error(s);
     if (s->n == 0)
         return sph_fail(s, SPH_ESTATE, "the simulation has no particles");

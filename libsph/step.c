@@ -348,12 +348,16 @@ static sph_status begin_step(sph_sim *s, double *dt)
 
 sph_status sph_sim_check_dt(sph_sim *s)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_check_dt: sim must not be NULL");
     double dt = 0.0;
     return begin_step(s, &dt);
 }
 
 sph_status sph_sim_step(sph_sim *s)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_step: sim must not be NULL");
     sph_status st;
     double dt = 0.0, t0, pairs;
     st = begin_step(s, &dt);
@@ -450,6 +454,8 @@ sph_status sph_sim_step_paddles(sph_sim *s, size_t n, const int32_t *bodies,
 
 sph_status sph_sim_run(sph_sim *s, double t_end, long max_steps, long *steps_done)
 {
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_run: sim must not be NULL");
     long k = 0;
     sph_status st = SPH_OK;
     sph_clear_error(s);

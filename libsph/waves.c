@@ -67,6 +67,8 @@ static double dispersion(double x, void *p) { return x * tanh(x) - *(double *)p;
 
 sph_status sph_wave_number(double omega, double depth, double g, double *k)
 {
+    if (!k)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_number: k must not be NULL");
     double nu, lo, hi, x;
     sph_status st = check_args(omega, depth, g);
     if (st)
@@ -110,6 +112,8 @@ static sph_status mode_offset(double omega, double depth, double g, int n, doubl
 sph_status sph_wave_evanescent_number(double omega, double depth, double g, int n,
                                       double *kn)
 {
+    if (!kn)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_evanescent_number: kn must not be NULL");
     double e;
     sph_status st = mode_offset(omega, depth, g, n, &e);
     if (st)
@@ -120,6 +124,8 @@ sph_status sph_wave_evanescent_number(double omega, double depth, double g, int 
 
 sph_status sph_wave_piston_transfer(double kh, double *c0)
 {
+    if (!c0)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_piston_transfer: c0 must not be NULL");
     if (!valid(kh))
         return sph_fail(NULL, SPH_EINVAL, "kh %g must be a finite value > 0", kh);
     /* 2 (cosh 2x - 1) / (sinh 2x + 2x) = 2 tanh x / (1 + x / (sinh x cosh x)) */
@@ -129,6 +135,8 @@ sph_status sph_wave_piston_transfer(double kh, double *c0)
 
 sph_status sph_wave_flap_transfer(double kh, double *c)
 {
+    if (!c)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_flap_transfer: c must not be NULL");
     double one_minus_sech;
     if (!valid(kh))
         return sph_fail(NULL, SPH_EINVAL, "kh %g must be a finite value > 0", kh);
@@ -145,6 +153,8 @@ sph_status sph_wave_flap_transfer(double kh, double *c)
 
 sph_status sph_wave_evanescent_coefficient(double knh, double *cn)
 {
+    if (!cn)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_evanescent_coefficient: cn must not be NULL");
     if (!valid(knh))
         return sph_fail(NULL, SPH_EINVAL, "k_n h %g must be a finite value > 0", knh);
     *cn = 2.0 * (cos(2.0 * knh) - 1.0) / (sin(2.0 * knh) + 2.0 * knh);
@@ -161,6 +171,8 @@ static double mode_coefficient(int n, double e)
 sph_status sph_wave_evanescent_mode(double omega, double depth, double g, int n,
                                     double *cn)
 {
+    if (!cn)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_evanescent_mode: cn must not be NULL");
     double e;
     sph_status st = mode_offset(omega, depth, g, n, &e);
     if (st)
@@ -171,6 +183,8 @@ sph_status sph_wave_evanescent_mode(double omega, double depth, double g, int n,
 
 sph_status sph_wave_evanescent_sum(double omega, double depth, double g, double *d)
 {
+    if (!d)
+        return sph_fail(NULL, SPH_EINVAL, "sph_wave_evanescent_sum: d must not be NULL");
     const double nu = omega * omega * depth / g;
     double sum = 0.0, e;
     int n;

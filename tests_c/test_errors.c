@@ -254,3 +254,84 @@ Test(errors, hydrostatic_only_before_first_step)
     cr_assert(strcmp(sph_status_name((sph_status)99), "SPH_UNKNOWN") == 0, "unknown");
     sph_sim_free(sim);
 }
+
+/* Every public function given NULL where it needs a pointer: an SPH_EINVAL
+ * naming the function (or, where nothing can be returned, a neutral value),
+ * never a crash. */
+Test(errors, null_arguments_are_refused)
+{
+    sph_config cfg = sph_config_default();
+    sph_sim *sim = NULL;
+    sph_damping_zone zone = {0.5, 0.9, 2.0, 0.1};
+    sph_neighbors *nb = NULL;
+    double v = 0.0, x = 0.1, z = 0.1;
+    int32_t perm[1], body = 0;
+    size_t cnt = 0, n_in = 0;
+    long step = 0;
+    cr_assert_eq(sph_sim_step(NULL), SPH_EINVAL);
+    cr_assert(strstr(sph_last_error(), "sph_sim_step") != NULL, "%s", sph_last_error());
+    cr_assert_eq(sph_sim_run(NULL, 1.0, 1, &step), SPH_EINVAL);
+    cr_assert_eq(sph_sim_check_dt(NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_step_paddles(NULL, 0, NULL, NULL, NULL, 0.5, NULL, NULL, NULL),
+                 SPH_EINVAL);
+    cr_assert_eq(sph_sim_add_particles(NULL, 1, &x, &z, NULL, NULL, NULL, NULL, &body, NULL),
+                 SPH_EINVAL);
+    cr_assert_eq(sph_sim_add_body(NULL, 0.0, 0.0, &body), SPH_EINVAL);
+    cr_assert_eq(sph_sim_set_body_velocity(NULL, 0, 0.0, 0.0, 0.0), SPH_EINVAL);
+    cr_assert_eq(sph_sim_set_body_motion(NULL, 0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_body_state(NULL, 0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_reserve(NULL, 10), SPH_EINVAL);
+    cr_assert_eq(sph_sim_set_hydrostatic(NULL, 0.4, 1), SPH_EINVAL);
+    cr_assert_eq(sph_sim_sort(NULL), SPH_EINVAL);
+    cr_assert(isnan(sph_sim_time(NULL)));
+    cr_assert_eq(sph_sim_step_count(NULL), -1);
+    cr_assert_eq(sph_sim_body_count(NULL), 0);
+    cr_assert_str_eq(sph_sim_exclusion_report(NULL), "");
+    cr_assert_str_eq(sph_sim_last_error(NULL), "");
+    sph_sim_stats(NULL, NULL);
+    sph_sim_particles(NULL, NULL);
+    sph_sim_config(NULL, &cfg);
+    sph_forces_rates(NULL, NULL);
+    cr_assert_eq(sph_forces_compute(NULL), SPH_EINVAL);
+    cr_assert_eq(sph_filter_apply(NULL, SPH_FILTER_MLS, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_damping_add(NULL, &zone), SPH_EINVAL);
+    cr_assert_eq(sph_damping_get(NULL, 0, &zone), SPH_EINVAL);
+    cr_assert_eq(sph_damping_count(NULL), 0);
+    cr_assert(isnan(sph_damping_factor(NULL, 0.5, 1e-3)));
+    cr_assert_eq(sph_gauge_eta(NULL, 0.1, 0.5, &v), SPH_EINVAL);
+    cr_assert_eq(sph_gauge_probe(NULL, 0.1, 0.1, &v, &v, &v), SPH_EINVAL);
+    cr_assert(isnan(sph_gauge_fluid_fraction(NULL, 0.1, 0.1)));
+    cr_assert_eq(sph_io_write_checkpoint(NULL, "x.h5", NULL), SPH_EINVAL);
+    cr_assert_eq(sph_io_write_snapshot(NULL, "x.h5", NULL), SPH_EINVAL);
+    cr_assert_eq(sph_io_read_checkpoint(NULL, "x.h5", NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_number(1.0, 0.5, 9.81, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_evanescent_number(1.0, 0.5, 9.81, 1, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_piston_transfer(1.0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_flap_transfer(1.0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_evanescent_coefficient(4.0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_evanescent_mode(1.0, 0.5, 9.81, 1, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_wave_evanescent_sum(1.0, 0.5, 9.81, NULL), SPH_EINVAL);
+    cr_assert(isnan(sph_config_h(NULL)) && isnan(sph_config_c0(NULL)) &&
+              isnan(sph_config_b(NULL)));
+    cr_assert_eq(sph_config_wall_layers(NULL), 0);
+    cr_assert_eq(sph_config_check(NULL), SPH_EINVAL);
+    cr_assert_eq(sph_neighbors_create(NULL, 0, 0, 1, 1, 0.1), SPH_EINVAL);
+    cr_assert_eq(sph_neighbors_sort(NULL, 1, &x, &z, NULL, perm, &n_in), SPH_EINVAL);
+    cr_assert_eq(sph_neighbors_build(NULL, 1, &x, &z, NULL, SPH_NEIGHBORS_ALL), SPH_EINVAL);
+    cr_assert(sph_neighbors_list(NULL, 0, &cnt) == NULL);
+    cr_assert_eq(sph_neighbors_total(NULL), 0);
+    cr_assert(isnan(sph_neighbors_radius(NULL)) && isnan(sph_neighbors_cell_size(NULL)));
+    sph_neighbors_free(NULL);
+    sph_sim_free(NULL);
+    /* and a real handle with NULL outputs */
+    cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
+    cr_assert_eq(sph_sim_body_state(sim, 0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_gauge_eta(sim, 0.1, 0.5, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_damping_add(sim, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_io_write_checkpoint(sim, NULL, NULL), SPH_EINVAL);
+    sph_sim_free(sim);
+    cr_assert(sph_neighbors_create(&nb, 0, 0, 1, 1, 0.1) == SPH_OK);
+    cr_assert_eq(sph_neighbors_sort(nb, 1, NULL, &z, NULL, perm, &n_in), SPH_EINVAL);
+    cr_assert(sph_neighbors_list(nb, 0, NULL) == NULL);
+    sph_neighbors_free(nb);
+}
