@@ -15,10 +15,11 @@ endif
 ifeq ($(NATIVE),1)
 OPT      += -march=native
 endif
+VERSION  := $(shell cat VERSION)
 PKGS      = gsl hdf5
 PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
-CPPFLAGS += -Iinclude $(PKG_CFLAGS) -D_POSIX_C_SOURCE=200809L
+CPPFLAGS += -Iinclude $(PKG_CFLAGS) -D_POSIX_C_SOURCE=200809L -DSPH_VERSION_STRING='"$(VERSION)"'
 # -fno-trapping-math: no FP traps are ever enabled, and without it GCC will
 # not vectorise the pair loop's branches on AVX2 (scalar there: 1.8x slower)
 CFLAGS   += $(OPT) $(WARN) -fopenmp -fPIC -g -fno-math-errno -fno-trapping-math
@@ -42,7 +43,7 @@ PIP    = $(VENV)/bin/pip
 # suite run 1.3x faster side by side than one after another on two threads;
 # worksteal, because plain load scheduling hands one worker all the cases
 PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist worksteal --durations=8
-PYDEPS = numpy cffi vtk h5py matplotlib tqdm pytest pytest-xdist mpmath setuptools wheel
+PYDEPS = numpy cffi vtk matplotlib tqdm pytest pytest-xdist mpmath setuptools wheel build
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 
 .PHONY: FORCE all lib help deps test test-c test-py check-asan check-valgrind check-install \
@@ -90,9 +91,18 @@ $(FLAGS_STAMP): FORCE
 	@echo '$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN)' | cmp -s - $@ || \
 	  echo '$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN)' > $@
 
-$(BUILD)/obj/%.o: libsph/%.c $(HDR) $(FLAGS_STAMP)
+$(BUILD)/obj/%.o: libsph/%.c $(HDR) $(FLAGS_STAMP) VERSION
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(SAN) -c $< -o $@
+
+# the commit goes into status.o alone, so that a new commit rebuilds one file
+COMMIT     := $(shell git describe --always --dirty --abbrev=40 2>/dev/null)
+COMMIT_STAMP = $(BUILD)/.commit
+$(COMMIT_STAMP): FORCE
+	@mkdir -p $(BUILD)
+	@echo '$(COMMIT)' | cmp -s - $@ || echo '$(COMMIT)' > $@
+$(BUILD)/obj/status.o: $(COMMIT_STAMP)
+$(BUILD)/obj/status.o: CPPFLAGS += -DSPH_GIT_COMMIT='"$(COMMIT)"'
 
 $(LIBA): $(OBJ)
 	rm -f $@
@@ -126,7 +136,7 @@ check-valgrind: $(TEST_BIN)
 
 # --- install ------------------------------------------------------------------
 $(BUILD)/libsph.pc: libsph.pc.in
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|0.1.0|' $< > $@
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' $< > $@
 
 install: lib $(BUILD)/libsph.pc
 	install -d $(DESTDIR)$(PREFIX)/include/sph $(DESTDIR)$(PREFIX)/lib/pkgconfig
@@ -161,8 +171,8 @@ $(DEPS_STAMP):
 	$(PIP) install -q $(PYDEPS)
 	touch $@
 
-$(VENV)/.sphtank: $(DEPS_STAMP) $(LIBA) $(wildcard python/sphtank/*.py) $(wildcard cases/*.py) setup.py pyproject.toml
-	$(PIP) install -q --no-build-isolation --no-deps .
+$(VENV)/.sphtank: $(DEPS_STAMP) $(LIBA) $(wildcard python/sphtank/*.py) $(wildcard cases/*.py) setup.py pyproject.toml VERSION
+	SPHTANK_NATIVE=1 $(PIP) install -q --no-build-isolation --no-deps .
 	touch $@
 
 venv python: $(VENV)/.sphtank

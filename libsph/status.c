@@ -10,7 +10,10 @@
 
 #include "internal.h"
 
-#define SPH_VERSION_STRING "0.1.0"
+/* from the file VERSION, through the build (Makefile, python/sphtank/_build.py) */
+#ifndef SPH_VERSION_STRING
+#error "SPH_VERSION_STRING must be defined by the build (the file VERSION)"
+#endif
 
 /* One message buffer per thread, so free functions (waves, ...) can be
  * called from several threads; OpenMP's threadprivate keeps this C99. */
@@ -38,6 +41,11 @@ const char *sph_status_name(sph_status status)
 const char *sph_last_error(void) { return last_error; }
 
 const char *sph_version(void) { return SPH_VERSION_STRING; }
+
+#ifndef SPH_GIT_COMMIT
+#define SPH_GIT_COMMIT ""
+#endif
+const char *sph_build_commit(void) { return SPH_GIT_COMMIT; }
 
 sph_status sph_fail(sph_sim *sim, sph_status status, const char *fmt, ...)
 {

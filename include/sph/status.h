@@ -30,4 +30,8 @@ const char *sph_last_error(void);
 /* Version of the library as "MAJOR.MINOR.PATCH". */
 const char *sph_version(void);
 
+/* The git commit libsph was built from, "-dirty" if the checkout had
+ * uncommitted changes ("" when not built from a checkout). */
+const char *sph_build_commit(void);
+
 #endif

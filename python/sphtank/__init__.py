@@ -27,7 +27,7 @@ from .scene import Scene  # noqa: F401
 from .sim import Simulation, set_threads  # noqa: F401
 from .wavemaker import RegularWave, SteepWaveWarning  # noqa: F401
 
-__version__ = "0.1.0"
+__version__ = version()  # libsph's, from the file VERSION
 
 
 def run(scene, out, t_end, **options):
