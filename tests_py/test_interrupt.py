@@ -65,6 +65,9 @@ def resume_matches(full, d):
         assert np.array_equal(a[k], b[k]), k
     with open(os.path.join(full, "gauges.csv")) as f1, open(os.path.join(d, "gauges.csv")) as f2:
         assert f1.read() == f2.read()
+    # the resumed run finishes the case as the uninterrupted one did
+    for name in ("run.json", "plot.png"):
+        assert os.path.exists(os.path.join(d, name)), name
 
 
 def test_sigint_checkpoints_and_resume_matches(tmp_path):

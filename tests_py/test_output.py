@@ -68,6 +68,15 @@ def test_run_info(short_run):
     assert info["config"]["kernel"] == "wendland"
     assert os.path.exists(os.path.join(out, "checkpoint.h5"))
     json.dumps(st.output._clean(info))  # serialisable
+    # a run from the API writes run.json too, with where it came from
+    with open(os.path.join(out, "run.json")) as fh:
+        written = json.load(fh)
+    prov = written["provenance"]
+    assert prov["sphtank_version"] == st.__version__
+    assert prov["threads"] >= 1 and prov["cpu"] and prov["date"].startswith("20")
+    assert isinstance(prov["command"], list)
+    # the configuration holds only the values in force: CFL mode uses no dt
+    assert written["config"]["dt_mode"] == "cfl" and "dt" not in written["config"]
 
 
 def test_bytes_per_particle_estimates_cover_the_files(short_run):

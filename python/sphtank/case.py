@@ -5,10 +5,16 @@ import json
 import os
 import sys
 import time
+import warnings
 from functools import partial
 
 from . import output
 from .runner import SUMMARY, Runner, RunResult
+
+
+class MetricsWarning(UserWarning):
+    """A case's metrics or plot could not be made from its run (too short a
+    run, say); the run's files are written all the same."""
 
 
 class Case:
@@ -96,10 +102,34 @@ class Case:
                         threads=threads, max_wall=max_wall, checkpoint_every=checkpoint_every)
         result = runner.run(resume=(sim, meta))
         self._finish_variant(result, v, dx, t_end, paper)
-        if v is not None:
+        if v is None:
+            self._finish(run_dir, {None: result}, dx, t_end, paper)  # the plot
+        else:
             top = os.path.dirname(os.path.abspath(run_dir))
             self._finish(top, self._with_finished(top, {v: result}), dx, t_end, paper)
         return result
+
+    def reanalyse(self, out):
+        """Recomputes the metrics and plots of the finished runs in out (a
+        run's folder, or a case folder with variant folders) from their
+        gauges.csv, and rewrites their run.json; returns {variant: metrics}.
+        For an analysis that changed after the runs were made."""
+        single = _load_finished(out)
+        found = {None: single} if single is not None and single.summary.get("variant") is None \
+            else {v: r for v in self.variants if v is not None
+                  for r in [_load_finished(os.path.join(out, v))] if r is not None}
+        if not found:
+            raise ValueError(f"{out} holds no finished run of {self.name} (no run.json "
+                             "with gauges.csv)")
+        for v, r in found.items():
+            s = r.summary
+            own = set(self._info(s["dx_m"], s["t_end_s"], s["paper_resolution"]))
+            r.info = {k: x for k, x in s.items()
+                      if k not in own | {"variant", "metrics", "metrics_error"}}
+            self._finish_variant(r, v, s["dx_m"], s["t_end_s"], s["paper_resolution"])
+        first = next(iter(found.values())).summary
+        self._finish(out, found, first["dx_m"], first["t_end_s"], first["paper_resolution"])
+        return {v: r.metrics for v, r in found.items()}
 
     def _meta(self, v, dx, paper, dt):
         """What a checkpoint must hold to rebuild the case's scene on resume."""
@@ -111,9 +141,20 @@ class Case:
                 "t_end_s": t_end, "paper_resolution": paper, "assumptions": self.assumptions}
 
     def _finish_variant(self, result, v, dx, t_end, paper):
-        result.metrics = self.metrics(result, v)
+        label = f"{self.name}{'/' + v if v else ''}"
+        reason = None
+        try:
+            result.metrics = self.metrics(result, v)
+        except (ValueError, IndexError, KeyError, ZeroDivisionError) as e:
+            # a run too short for its analysis window keeps its files
+            reason = str(e)
+            result.metrics = None
+            warnings.warn(f"{label}: metrics not computed ({reason}); run.json and "
+                          f"gauges.csv are written", MetricsWarning, stacklevel=2)
         result.summary = dict(self._info(dx, t_end, paper), variant=v, **result.info,
                               metrics=result.metrics)
+        if reason is not None:
+            result.summary["metrics_error"] = reason
         output.write_json(os.path.join(result.out_dir, SUMMARY), result.summary)
 
     def _with_finished(self, out, results):
@@ -158,9 +199,20 @@ class Case:
                                       "wall_s": r.info["wall_s"], "steps": r.info["steps"],
                                       "particles": r.info["particles"]}
                                   for v, r in results.items()},
-                        metrics=self.compare(results))
+                        metrics=None)
+            if all(r.metrics is not None for r in results.values()):
+                try:
+                    data["metrics"] = self.compare(results)
+                except (ValueError, IndexError, KeyError, ZeroDivisionError) as e:
+                    data["metrics_error"] = str(e)
+            else:
+                data["metrics_error"] = "a variant's metrics could not be computed"
             output.write_json(os.path.join(out, SUMMARY), data)
-        self.plot(results, os.path.join(out, "plot.png"))
+        try:
+            self.plot(results, os.path.join(out, "plot.png"))
+        except (ValueError, IndexError, KeyError, TypeError, ZeroDivisionError) as e:
+            warnings.warn(f"{self.name}: plot.png not drawn ({e})", MetricsWarning,
+                          stacklevel=2)
 
 
 def _signature(summary):

@@ -112,6 +112,54 @@ def _cpu_name():
     return platform.processor() or platform.machine() or "unknown"
 
 
+def _git_commit():
+    """The commit of the sphtank sources: the library's, recorded when it was
+    built from a git checkout, else the checkout the package runs from."""
+    from ._lib import ffi, lib
+    commit = ffi.string(lib.sph_build_commit()).decode()
+    if commit:
+        return commit
+    import subprocess
+    try:
+        r = subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)),
+                            "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return r.stdout.strip() if r.returncode == 0 else None
+
+
+def provenance(threads):
+    """What made a run: sphtank's version and commit, the date, the command
+    line, the processor and the thread count."""
+    import datetime
+    from ._lib import version
+    return {"sphtank_version": version(), "git_commit": _git_commit(),
+            "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+            "command": [os.path.basename(sys.argv[0])] + sys.argv[1:] if sys.argv else [],
+            "cpu": _cpu_name(), "threads": threads}
+
+
+def _in_force(config):
+    """The configuration without the values its modes do not use."""
+    c = dict(config)
+    unused = []
+    if c.get("dt_mode") == "cfl":
+        unused.append("dt")
+    else:
+        unused.append("cfl")
+    if c.get("viscosity") == "laminar":
+        unused.append("alpha")
+    if not c.get("sps"):
+        unused += ["cs", "ci"]
+    if not c.get("xsph"):
+        unused.append("xsph_eps")
+    if c.get("boundary") != "dynamic":
+        unused.append("boundary_rho_floor")
+    for k in unused:
+        c.pop(k, None)
+    return c
+
+
 def _duration(seconds):
     if not math.isfinite(seconds):
         return "?"
@@ -402,7 +450,8 @@ class Runner:
                           f"{MACH_LIMIT}): density errors ~Ma^2 exceed 1%; raise coefsound",
                           MachWarning, stacklevel=3)
         info = {
-            "config": sim.config, "scene": b.scene,
+            "provenance": provenance(self.threads),
+            "config": _in_force(sim.config), "scene": b.scene,
             "particles": dict(b.counts, total=int(s["n"])),
             "steps": steps, "time_s": sim.time, "wall_s": wall, "threads": self.threads,
             "ns_per_particle_step": 1e9 * c_loop / max((steps - steps0) * s["n"], 1),
@@ -422,6 +471,8 @@ class Runner:
             "files": {"pvd": os.path.basename(self.pv.pvd_path), "gauges": "gauges.csv",
                       "checkpoint": CHECKPOINT},
         }
+        # a case adds its metrics to it; a run from the API has it as well
+        output.write_json(os.path.join(self.out_dir, SUMMARY), info)
         return RunResult(self.out_dir, header, self.rows, info, sim)
 
 
