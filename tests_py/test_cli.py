@@ -1,4 +1,5 @@
 """The command line: listing, bad values, running a case as a script."""
+import json
 import os
 import subprocess
 import sys
@@ -82,3 +83,31 @@ def test_a_case_script_outside_cases_resumes(tmp_path):
     script.unlink()
     r = run(SPHTANK, "run", "--resume", out, "--t-end", "0.04", "--quiet")
     assert r.returncode == 2 and f"case script {script} does not exist" in r.stderr, r.stderr
+
+
+def test_a_run_shorter_than_its_analysis_window_keeps_its_files(tmp_path):
+    out = tmp_path / "short"
+    r = run(SPHTANK, "run", "wave_flume", "--t-end", "0.3", "--dx", "0.05", "--quiet",
+            "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "metrics not computed" in r.stderr and "Traceback" not in r.stderr
+    with open(out / "run.json") as fh:
+        summary = json.load(fh)
+    assert summary["metrics"] is None and summary["metrics_error"]
+    assert (out / "gauges.csv").stat().st_size > 0
+
+
+def test_preview_draws_the_layout_without_running(tmp_path):
+    out = tmp_path / "prev"
+    r = run(SPHTANK, "preview", "seawall", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    for name in ("preview.png", "preview.pvd", "particles_0000.vtp"):
+        assert (out / name).stat().st_size > 0, name
+    assert not (out / "gauges.csv").exists() and not (out / "checkpoint.h5").exists()
+    r = run(SPHTANK, "preview", "absorbing_wavemaker", "--variant", "best")
+    assert r.returncode == 2 and "unknown variant 'best'" in r.stderr
+
+
+def test_version_flag():
+    r = run(SPHTANK, "--version")
+    assert r.returncode == 0 and r.stdout.startswith("sphtank ")

@@ -6,6 +6,9 @@
     sphtank run --resume DIR [--t-end T] [--threads N] [--max-wall SECONDS]
                              [--checkpoint-every SECONDS]
     sphtank cases
+    sphtank analyse DIR
+    sphtank preview CASE [--out DIR] [--dx DX] [--paper] [--variant V]
+    sphtank --version
 
 CASE is a case name (see `sphtank cases`) or the path of a case script. A bad
 value exits with status 2 and one line naming it. A run stopped by SIGINT
@@ -22,11 +25,12 @@ import pkgutil
 import sys
 import warnings
 
-from ._lib import SphError
-from .case import case_arguments
+from ._lib import SphError, version
+from .case import _positive_float, case_arguments
 from .runner import RunInterrupted
 
 EXIT_CODES = {"SIGINT": 130, "SIGTERM": 143}
+_positive_dx = _positive_float("--dx")
 
 
 def load_case(name):
@@ -106,6 +110,41 @@ def _resume(args):
     return 0
 
 
+def _analyse(args):
+    import json
+    try:
+        path = os.path.join(args.dir, "run.json")
+        with open(path) as fh:
+            name = json.load(fh)["case"]
+        case = load_case(name)
+        metrics = case.reanalyse(args.dir)
+    except (ValueError, ImportError, OSError, KeyError, SphError) as e:
+        print(f"sphtank: error: analyse {args.dir}: {e}", file=sys.stderr)
+        return 2
+    for v, m in metrics.items():
+        print(f"{case.name}{'/' + v if v else ''}: " +
+              ", ".join(f"{k} = {x:.4g}" for k, x in (m or {}).items()
+                        if isinstance(x, (int, float))))
+    return 0
+
+
+def _preview(args):
+    try:
+        case = load_case(args.case)
+        variant = args.variant if args.variant is not None else case.variants[0]
+        if variant not in case.variants:
+            raise ValueError(f"unknown variant {variant!r} of {case.name}; variants are "
+                             f"{', '.join(str(v) for v in case.variants)}")
+        dx = args.dx or (case.paper_dx if args.paper else case.coarse_dx)
+        out = args.out or os.path.join("out", case.name, "preview")
+        png = case.scene(dx, variant, args.paper).preview(out)
+    except (ValueError, ImportError, OSError, SphError) as e:
+        print(f"sphtank: error: {e}", file=sys.stderr)
+        return 2
+    print(f"{case.name}: layout {png}, particles {os.path.join(out, 'preview.pvd')}")
+    return 0
+
+
 def _interrupted(e):
     print(f"sphtank: {e}", file=sys.stderr)
     return EXIT_CODES.get(e.reason, 3)
@@ -124,12 +163,23 @@ def _one_line_warning(message, category, filename, lineno, line=None):
 def main(argv=None):
     warnings.formatwarning = _one_line_warning
     parser = _Parser(prog="sphtank", description="SPH numerical wave flume")
+    parser.add_argument("--version", action="version", version=f"sphtank {version()}")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
     run = sub.add_parser("run", help="run a case")
     run.add_argument("case", nargs="?", help="case name or script path")
     run.add_argument("--resume", metavar="DIR", help="continue the run checkpointed in DIR")
     case_arguments(run)
     sub.add_parser("cases", help="list the cases")
+    ana = sub.add_parser("analyse", help="recompute a finished run's metrics and plot "
+                         "from its gauges.csv")
+    ana.add_argument("dir", help="a run's folder, or a case folder with variant folders")
+    pre = sub.add_parser("preview", help="draw a case's layout and write its initial "
+                         "particles, without running")
+    pre.add_argument("case", help="case name or script path")
+    pre.add_argument("--out", help="output folder (default out/CASE/preview)")
+    pre.add_argument("--dx", type=_positive_dx, help="particle spacing [m]")
+    pre.add_argument("--paper", action="store_true", help="the paper's resolution")
+    pre.add_argument("--variant", help="which variant (default: the first)")
     args = parser.parse_args(argv)
     if args.command == "cases":
         for name in case_names():
@@ -138,6 +188,10 @@ def main(argv=None):
             except Exception as e:  # a broken case must not hide the others
                 print(f"{name:22s} (cannot load: {e})")
         return 0
+    if args.command == "preview":
+        return _preview(args)
+    if args.command == "analyse":
+        return _analyse(args)
     if args.command == "run":
         if args.resume:
             return _resume(args)

@@ -397,6 +397,14 @@ class Scene:
             cfg["dt"] = float(o["dt"])
         return cfg
 
+    def preview(self, out_dir):
+        """Writes the initial particles (preview.pvd) and a picture of the
+        layout (preview.png: gauges, probes, damping zones, solids, the
+        paddles' stroke) into out_dir without running; returns the PNG's
+        path."""
+        from . import preview
+        return preview.write(self.build(), out_dir)
+
     def describe(self):
         return {
             "name": self.name, "dx_m": self.dx, "dx_requested_m": self.dx_requested,
