@@ -66,9 +66,10 @@ class AbsorbingWavemaker(Case):
         return s
 
     def metrics(self, result, variant):
-        length = result.info["scene"]["tank"]["x1"]
-        paper = abs(length - PAPER_LENGTH) < 1e-9
-        t_ret = self._return(paper)
+        # the tank as built (its length rounded to the lattice) sets when the
+        # reflection is back, whichever flume it is
+        length = result.info["scene"]["tank"]["x1"] - result.info["scene"]["tank"]["x0"]
+        t_ret = arrival(2 * length, WAVE, DEPTH)
         out = {}
         for name, x in layout(length).items():
             eta = result.column(f"eta_x{x:.2f}")

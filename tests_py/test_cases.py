@@ -203,3 +203,31 @@ def test_seawall_runs_with_sps(seawall):
     assert 0.5 * 0.16 < m["WG2_height_m"] < 2.0 * 0.16
     assert abs(m["WG2_period_s"] / 2.0 - 1) < 0.05
     assert m["overtopping_volume_m3_per_m"] >= 0.0
+
+
+@pytest.mark.parametrize("paper", [False, True])
+def test_absorbing_wavemaker_windows_its_records_on_the_built_flume(paper):
+    """The analysis window starts when the wall's reflection is back at the
+    paddle in the flume as built (its length rounded to the lattice): the
+    --paper flume was once analysed over the coarse one's window."""
+    from sphtank.case import Case  # noqa: F401
+    from sphtank.flume import arrival
+    from sphtank.runner import RunResult
+    case = load_case("absorbing_wavemaker")
+    mod = __import__(type(case).__module__, fromlist=["WAVE"])
+    dx = case.paper_dx if paper else case.coarse_dx
+    scene = case.scene(dx, "absorbing", paper).describe()
+    length = scene["tank"]["x1"] - scene["tank"]["x0"]
+    t_end = case.paper_t_end if paper else case.t_end
+    t = np.arange(0.0, t_end, 0.01)
+    cols = [np.cos(2 * math.pi * t / mod.WAVE.period) * mod.WAVE.height]
+    xs = mod.layout(length).values()
+    header = ["t [s]"] + [f"eta_x{x:.2f} [m]" for x in xs] + ["paddle_x [m]"]
+    table = np.column_stack([t] + cols * len(xs) + [np.zeros_like(t)])
+    r = RunResult("unused", header, table, {"scene": scene}, None)
+    m = case.metrics(r, "absorbing")
+    t_ret = arrival(2 * length, mod.WAVE, mod.DEPTH)
+    # whole periods between the return and the end: 16 (or 15 where the last
+    # one ends a hair past the record)
+    assert m["antinode1_periods"] == int((t[-1] - t_ret) / mod.WAVE.period + 1e-9)
+    assert m["antinode1_periods"] in (15, 16)
