@@ -158,6 +158,8 @@ def table(rows, machine=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--threads", type=int, default=2,
+                    help="OpenMP threads (results do not depend on it; wall times do)")
     ap.add_argument("--resolutions", type=float, nargs="*", default=[2.5, 3.6, 5.0],
                     help="H/dx values")
     ap.add_argument("--baseline", type=float, default=2.5, help="H/dx of the option runs")
@@ -174,7 +176,7 @@ def main(argv=None):
         return 0
     import sphtank as st
     from bench import machine
-    st.set_threads(1 if args.quick else 2)  # quick: a smoke test beside other tests
+    st.set_threads(1 if args.quick else args.threads)  # quick: a smoke test beside other tests
     here = machine()
     rows = []
     res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
