@@ -34,6 +34,12 @@ def test_cases_lists_every_case():
     (["run", "absorbing_wavemaker", "--variant", "best"], "unknown variant 'best'"),
     (["run", "--resume", "/nonexistent"], "--resume /nonexistent"),
     (["run"], "run needs a CASE or --resume DIR"),
+    (["run", "--resume", "/tmp", "--dx", "0.01"], "--dx cannot be changed on --resume"),
+    (["run", "--resume", "/tmp", "--paper"], "--paper cannot be changed on --resume"),
+    (["run", "--resume", "/tmp", "--out", "x"], "--out cannot be changed on --resume"),
+    (["run", "dam_break", "--resume", "/tmp"], "takes no CASE"),
+    (["run", "dam_break", "--dt", "1e-9"], "steps to reach"),
+    (["run", "dam_break", "--checkpoint-every", "1e-20"], "checkpoint_every 1e-20 s asks for"),
 ])
 def test_bad_values_exit_2_with_one_line(args, message):
     r = run(SPHTANK, *args)

@@ -5,6 +5,7 @@ import re
 import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -135,3 +136,35 @@ def test_a_bad_dt_fails_before_any_file(tmp_path):
     with pytest.raises(st.SphTimeStepError, match="stability limit"):
         Runner(s.build(), str(tmp_path / "run"), T_END, progress=False).run()
     assert not os.path.exists(tmp_path / "run") or os.listdir(tmp_path / "run") == []
+
+
+def test_a_second_run_into_a_busy_folder_is_refused_and_a_stale_lock_taken(tmp_path):
+    d = str(tmp_path / "busy")
+    args = ["run", "still_water", "--t-end", "5", "--dx", "0.04", "--threads", "1", "--out", d]
+    first = cli(*args)
+    assert "t =" in first.stderr.readline()  # running, so holding the lock
+    second = cli(*args, "--quiet")
+    err = second.stderr.read()
+    assert second.wait(timeout=120) == 2, err
+    assert f"is in use by the run of process {first.pid}" in err
+    first.kill()  # SIGKILL: the lock stays behind, naming a dead process
+    first.wait(timeout=60)
+    assert os.path.exists(os.path.join(d, ".sphtank.lock"))
+    third = cli("run", "still_water", "--t-end", "0.05", "--dx", "0.04", "--threads", "1",
+                "--out", d, "--quiet")
+    assert third.wait(timeout=300) == 0, third.stderr.read()
+    assert not os.path.exists(os.path.join(d, ".sphtank.lock"))
+
+
+def test_sigterm_acts_within_seconds_at_a_tiny_dt(tmp_path):
+    # 6e5 steps to the end: libsph is called in slices of about a second, so
+    # the signal is handled long before the next gauge time
+    d = str(tmp_path / "tiny")
+    p = cli("run", "still_water", "--dx", "0.04", "--threads", "1", "--dt", "1e-6",
+            "--t-end", "0.6", "--out", d)
+    assert "t =" in p.stderr.readline()
+    t0 = time.monotonic()
+    p.send_signal(signal.SIGTERM)
+    assert p.wait(timeout=60) == 143
+    assert time.monotonic() - t0 < 10.0
+    assert os.path.exists(os.path.join(d, "checkpoint.h5"))

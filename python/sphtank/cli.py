@@ -93,8 +93,23 @@ def run_case_command(case, args):
     return 0
 
 
+# flags that describe the run itself: a resume continues the run as it was
+_FIXED_ON_RESUME = (("dx", "--dx"), ("paper", "--paper"), ("dt", "--dt"), ("out", "--out"),
+                    ("variant", "--variant"), ("output_every", "--output-every"))
+
+
 def _resume(args):
     from .runner import Runner
+    if args.case:
+        print(f"sphtank: error: --resume {args.resume} takes no CASE (got {args.case}): "
+              "the checkpoint names it", file=sys.stderr)
+        return 2
+    for attr, flag in _FIXED_ON_RESUME:
+        if getattr(args, attr):
+            print(f"sphtank: error: {flag} cannot be changed on --resume: the run "
+                  f"continues as it was started (start a new run to change it)",
+                  file=sys.stderr)
+            return 2
     try:
         _, meta = Runner.read_meta(args.resume)
         case = load_case(meta.get("source") or meta["case"])

@@ -141,3 +141,65 @@ def write_json(path, data):
             json.dump(_clean(data), fh, indent=2, sort_keys=False)
             fh.write("\n")
     _replace(path, write)
+
+
+class FolderLock:
+    """An output folder's lock: the file .sphtank.lock names the process that
+    holds it (host, pid, start). A second run into the folder is refused with
+    that name; a lock left by a process that no longer exists on this host
+    (a killed run) is taken over."""
+
+    NAME = ".sphtank.lock"
+
+    def __init__(self, folder):
+        self.path = os.path.join(folder, self.NAME)
+        self.held = False
+
+    def _holder(self):
+        try:
+            with open(self.path) as fh:
+                host, pid, since = fh.read().split("\t", 2)
+            return host, int(pid), since.strip()
+        except (OSError, ValueError):
+            return None
+
+    def __enter__(self):
+        import socket
+        import time
+        me = f"{socket.gethostname()}\t{os.getpid()}\t{time.strftime('%Y-%m-%d %H:%M:%S')}\n"
+        for _ in range(2):
+            try:
+                fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+            except FileExistsError:
+                holder = self._holder()
+                if holder and holder[1] != os.getpid() and not self._stale(holder):
+                    raise OSError(16, f"output folder {os.path.dirname(self.path)} is in use "
+                                      f"by the run of process {holder[1]} on {holder[0]} "
+                                      f"(since {holder[2]}); use another --out") from None
+                remove_file(self.path)  # stale: its process is gone
+                continue
+            with os.fdopen(fd, "w") as fh:
+                fh.write(me)
+            self.held = True
+            return self
+        raise OSError(16, f"could not lock {os.path.dirname(self.path)}")
+
+    @staticmethod
+    def _stale(holder):
+        import socket
+        host, pid, _ = holder
+        if host != socket.gethostname():
+            return False  # another machine's: cannot tell, so respect it
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        except PermissionError:
+            return False
+        return False
+
+    def __exit__(self, *exc):
+        if self.held:
+            remove_file(self.path)
+            self.held = False
+        return False

@@ -189,6 +189,7 @@ class Runner:
             if v is not None:
                 positive(name, v)
         self.max_wall = max_wall
+        _check_counts(built, float(t_end), output_every, gauge_every, checkpoint_every)
         self.built, self.out_dir, self.t_end = built, out_dir, float(t_end)
         self.output_every, self.gauge_every = output_every, gauge_every
         self.checkpoint_every = checkpoint_every
@@ -299,12 +300,18 @@ class Runner:
                     for i, p in enumerate(absorbing)]
         self.since_feedback = st["since_feedback"] if st else 0
         self._fb = None  # (dt, displacements, face heights) for the next feedback step
+        self._slice = max(1, int(SLICE_PARTICLE_STEPS / max(len(b.x), 1)))
         self._fb_bodies = [c.p.body for c in self.ctl]
         self._fb_probes = [c.p.x + 2.0 * _smoothing(b) for c in self.ctl]
         return st
 
     def run(self, resume=None):
-        """Runs (or, with resume=(sim, meta) from read_meta, continues) to t_end."""
+        """Runs (or, with resume=(sim, meta) from read_meta, continues) to t_end.
+        The output folder is locked meanwhile: a second run into it is refused."""
+        with output.FolderLock(self.out_dir):
+            return self._run(resume)
+
+    def _run(self, resume):
         st = self.prepare(resume)
         if resume is None:
             self.sim.check_dt()  # a bad dt must fail before any file is written
@@ -339,7 +346,9 @@ class Runner:
                     if self.ctl:
                         self._feedback_until(t_next)
                     else:
-                        sim.run(t_next)
+                        # in bounded slices (about a second each), so that a
+                        # signal or the wall limit acts soon at any dt
+                        sim.run(t_next, max_steps=self._slice)
                     bar.update(sim.time, sim.steps - steps0)
         except SphError:
             # the gauge records up to the failure are kept; the last periodic
@@ -381,16 +390,14 @@ class Runner:
         sim, eps = self.sim, 1e-9
         if sim.time >= self.next_gauge - eps:
             self._sample()
-            while self.next_gauge <= sim.time + eps:
-                self.next_gauge += gauge_dt
+            self.next_gauge = _next_after(self.next_gauge, gauge_dt, sim.time)
         if sim.time >= self.next_output - eps:
             self._output()
-            while self.next_output <= sim.time + eps:
-                self.next_output += out_dt
+            self.next_output = _next_after(self.next_output, out_dt, sim.time)
         if sim.time >= self.next_checkpoint - eps:
             self.checkpoint()
-            while self.next_checkpoint <= sim.time + eps:
-                self.next_checkpoint += self.checkpoint_every
+            self.next_checkpoint = _next_after(self.next_checkpoint, self.checkpoint_every,
+                                               sim.time)
 
     def _write_gauges(self):
         output.write_csv(os.path.join(self.out_dir, "gauges.csv"), self._header(), self.rows)
@@ -508,6 +515,40 @@ class _StopOnSignal:
         for s, h in self.saved.items():
             signal.signal(s, h)
         return False
+
+
+#: Particle-steps per call into libsph between checks for a stop: about a
+#: second at 500 ns per particle-step.
+SLICE_PARTICLE_STEPS = 2_000_000
+
+#: Most steps and most gauge samples, ParaView files or checkpoints a run may
+#: ask for: 1e8 steps of 20k particles take about a week on two cores.
+MAX_STEPS = 1e8
+MAX_EVENTS = 1e6
+
+
+def _check_counts(built, t_end, output_every, gauge_every, checkpoint_every):
+    """Refuses a fixed dt or an interval so small that the run cannot finish,
+    with the estimate, before anything is written."""
+    dt = built.config.get("dt") if built.config.get("dt_mode") == "fixed" else None
+    if dt and t_end / dt > MAX_STEPS:
+        raise ValueError(f"dt {dt:g} s needs {t_end / dt:.3g} steps to reach t = {t_end:g} s "
+                         f"(at most {MAX_STEPS:.0e}): raise dt or shorten the run")
+    for name, every in (("output_every", output_every), ("gauge_every", gauge_every),
+                        ("checkpoint_every", checkpoint_every)):
+        if every and t_end / every > MAX_EVENTS:
+            raise ValueError(f"{name} {every:g} s asks for {t_end / every:.3g} records before "
+                             f"t = {t_end:g} s (at most {MAX_EVENTS:.0e})")
+
+
+def _next_after(t_next, every, now, eps=1e-9):
+    """The first time t_next + k every (k >= 1) past now; never stuck, even where
+    every is below the resolution of now."""
+    if t_next > now + eps:
+        return t_next
+    k = math.floor((now + eps - t_next) / every) + 1
+    out = t_next + k * every
+    return out if out > now + eps else now + every + eps
 
 
 def _check_output_folder(out_dir, n, t_end, output_every):
