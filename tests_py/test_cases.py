@@ -231,3 +231,31 @@ def test_absorbing_wavemaker_windows_its_records_on_the_built_flume(paper):
     # one ends a hair past the record)
     assert m["antinode1_periods"] == int((t[-1] - t_ret) / mod.WAVE.period + 1e-9)
     assert m["antinode1_periods"] in (15, 16)
+
+
+@pytest.mark.slow  # about 13 minutes on one thread: 150 peak periods at dx 0.04 m
+def test_irregular_flume_makes_the_target_sea(tmp_path_factory):
+    out, results = run_case("irregular_flume", tmp_path_factory)
+    common_files(out)
+    m = results[None].metrics
+    # the record is one repeat period of the signal, so the target's variance
+    # is exact over it; what is left is the flume (the same 1-3% height loss
+    # as the regular waves over 2 m) and the spectral estimate: 5%
+    assert abs(m["hm0_incident_error"]) < 0.05
+    # Tp from the S^4-weighted peak of 30 s Welch segments (bins of 0.033 Hz,
+    # 4.7% of fp): 5%
+    assert abs(m["tp_error"]) < 0.05
+    assert m["peak_periods_recorded"] >= 150
+    assert abs(m["paddle_mean_over_stroke"]) < 0.05
+
+
+def test_irregular_flume_short_run(tmp_path_factory):
+    """20 peak periods: the sea is made and measured, the paddle stays put."""
+    out, results = run_case("irregular_flume", tmp_path_factory, t_end=45.0)
+    common_files(out)
+    m = results[None].metrics
+    # 30 s of record, a seventh of the repeat period: linear theory gives
+    # Hm0 = 0.048 m over this window (not Hs); the flume must make that within
+    # 10% (the regular waves lose 1-3% at this dx; measured -5.6%)
+    assert abs(m["hm0_incident_vs_linear_window"]) < 0.10
+    assert abs(m["paddle_mean_over_stroke"]) < 0.1

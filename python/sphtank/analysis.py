@@ -1,11 +1,13 @@
 """Analysis of gauge records: zero-crossing height and period, reflection
 coefficients (Goda & Suzuki 1976, Mansard & Funke 1980), the paper's
-agreement statistics (Eq. 28-29) and linear theory for comparison."""
+agreement statistics (Eq. 28-29) and linear theory for comparison; the
+spectral analysis of irregular seas is in spectral.py and re-exported here."""
 import math
 
 import numpy as np
 
 from . import waves
+from .spectral import incident_reflected, spectrum, wave_statistics  # noqa: F401
 
 
 def _window(t, eta, t0, t1):

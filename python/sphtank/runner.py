@@ -17,7 +17,7 @@ from . import output
 from ._lib import SphError, SphNoFluidError
 from .sim import Simulation, set_threads
 from .validate import positive
-from .wavemaker import AbsorbingController
+from .wavemaker import AbsorbingController, DrivenController
 
 CHECKPOINT = "checkpoint.h5"
 #: The run's summary, written by the case once the run has finished.
@@ -295,9 +295,11 @@ class Runner:
             self.sim, meta = resume
             st = meta["runner"]
             self.mass0 = st["mass0"]
-        absorbing = [p for p in b.paddles if p.absorbing]
-        self.ctl = [AbsorbingController(p, st["controllers"][i] if st else None)
-                    for i, p in enumerate(absorbing)]
+        # paddles moved step by step from here: absorbing ones (Eq. 26) and
+        # those following a signal (irregular, solitary, a paddle file)
+        driven = [p for p in b.paddles if p.absorbing or p.signal is not None]
+        self.ctl = [(AbsorbingController if p.absorbing else DrivenController)(
+            p, st["controllers"][i] if st else None) for i, p in enumerate(driven)]
         self.since_feedback = st["since_feedback"] if st else 0
         self._fb = None  # (dt, displacements, face heights) for the next feedback step
         self._slice = max(1, int(SLICE_PARTICLE_STEPS / max(len(b.x), 1)))

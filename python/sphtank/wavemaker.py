@@ -4,12 +4,13 @@ import math
 import warnings
 from dataclasses import dataclass
 
-from . import waves
+from . import signals, waves
+from .signals import SteepWaveWarning  # noqa: F401  (re-exported)
 from .validate import integer, number, positive
 
-
-class SteepWaveWarning(UserWarning):
-    """The target wave is steeper than the Miche breaking limit."""
+#: Waves a paddle makes other than RegularWave (signals.py).
+SIGNALS = (signals.IrregularWave, signals.SolitaryWave, signals.PaddleSeries,
+           signals.SurfaceSeries)
 
 
 @dataclass(frozen=True)
@@ -60,8 +61,15 @@ class Paddle:
             raise ValueError("only pistons can absorb (Eq. 26 is a piston's transfer function)")
         if gain not in GAINS:
             raise ValueError(f"gain {gain!r} must be one of {', '.join(GAINS)}")
-        if wave is not None and not isinstance(wave, RegularWave):
-            raise ValueError(f"wave {wave!r} must be a RegularWave or None")
+        if wave is not None and not isinstance(wave, (RegularWave,) + SIGNALS):
+            raise ValueError(f"wave {wave!r} must be a RegularWave, IrregularWave, "
+                             "SolitaryWave, PaddleSeries, SurfaceSeries or None")
+        if isinstance(wave, SIGNALS) and kind != "piston":
+            raise ValueError(f"a {type(wave).__name__} is made by a piston (its transfer "
+                             "function is the piston's); use scene.piston")
+        if absorbing and isinstance(wave, (signals.SolitaryWave, signals.PaddleSeries)):
+            raise ValueError(f"an absorbing paddle needs a target elevation: a "
+                             f"{type(wave).__name__} has none here (use absorbing=False)")
         feedback_every = integer("feedback_every", feedback_every, 1, 10**6)
         ramp_periods = number("ramp_periods", ramp_periods, 0.0, 1e4)
         if drift_time is not None:
@@ -75,12 +83,28 @@ class Paddle:
         self.depth, self.g, self.wave = float(depth), float(g), wave
         self.absorbing, self.gain, self.every = bool(absorbing), gain, int(feedback_every)
         self.hinge_z = self.bed if hinge_z is None else float(hinge_z)
-        period = wave.period if wave else None
+        period = wave.period if isinstance(wave, RegularWave) else None
         self.drift_time = (3.0 * period if period else 5.0) if drift_time is None else drift_time
         self.ramp = ramp_periods * period if period else 0.0
         self.body = None
         self.stroke = 0.0    # displacement amplitude at the still-water level [m]
         self.c0 = self.d = self.k = None
+        self.signal = None   # a SIGNALS wave, set up for this depth
+        if isinstance(wave, SIGNALS):
+            self.signal = wave.setup(self.depth, g)
+            period = wave.peak_period()
+            if drift_time is None:
+                self.drift_time = 3.0 * period
+            # a solitary wave starts from rest by construction
+            self.ramp = 0.0 if isinstance(wave, signals.SolitaryWave) else ramp_periods * period
+            self.stroke = self.signal.max_stroke()
+            wave.check_breaking(self.depth, g)
+            omega_p = 2.0 * math.pi / wave.peak_period()
+            self.k = waves.wave_number(omega_p, self.depth, g)
+            self.c0 = waves.piston_transfer(self.k * self.depth)
+            if self.absorbing:
+                self.d = waves.evanescent_sum(omega_p, self.depth, g)
+            return
         if wave is not None:
             self.k = waves.wave_number(wave.omega, self.depth, g)
             kh = self.k * self.depth
@@ -102,6 +126,13 @@ class Paddle:
     def describe(self):
         out = {"kind": self.kind, "x": self.x, "absorbing": self.absorbing,
                "stroke_amplitude_m": self.stroke, "ramp_s": self.ramp}
+        if self.signal is not None:
+            out.update(wave=self.signal.describe(), transfer_function_at_peak=self.c0,
+                       kh_peak=self.k * self.depth)
+            if self.absorbing:
+                out.update(gain=self.gain, feedback_every_steps=self.every,
+                           drift_time_s=self.drift_time, evanescent_sum_D_at_peak=self.d)
+            return out
         if self.wave:
             out.update(height_m=self.wave.height, period_s=self.wave.period,
                        transfer_function=self.c0, kh=self.k * self.depth)
@@ -112,7 +143,7 @@ class Paddle:
 
     def motion(self):
         """(type, amplitude, omega) of the prescribed law for libsph, or None."""
-        if self.absorbing or self.wave is None:
+        if self.absorbing or self.wave is None or self.signal is not None:
             return None
         if self.kind == "piston":
             return "piston", self.stroke, self.wave.omega
@@ -132,12 +163,13 @@ class AbsorbingController:
     def __init__(self, paddle, state=None):
         self.p = paddle
         self.amp = paddle.stroke
-        self.omega = paddle.wave.omega
+        self.omega = 2.0 * math.pi / paddle.wave.period if paddle.signal is None else \
+            2.0 * math.pi / paddle.signal.peak_period()
         if paddle.gain == "exact":
             self.gain = self.omega / paddle.c0
         else:
             self.gain = math.sqrt(paddle.g / paddle.depth)
-        self.filter_time = 2.0 * paddle.wave.period
+        self.filter_time = 2.0 * (2.0 * math.pi / self.omega)
         self.x_mean = 0.0
         self.eta_mean = 0.0
         self.steps = 0
@@ -152,6 +184,10 @@ class AbsorbingController:
 
     def target(self, t):
         """(eta_target at the face, u_target) of the generated wave at time t."""
+        if self.p.signal is not None:
+            sig = self.p.signal
+            return (float(sig.elevation(t, self.p.ramp)[0]),
+                    float(sig.velocity(t, self.p.ramp)[0]))
         r, dr = ramp(t, self.p.ramp)
         s, c = math.sin(self.omega * t), math.cos(self.omega * t)
         return r * self.amp * self.p.c0 * c, dr * self.amp * s + r * self.amp * self.omega * c
@@ -171,3 +207,22 @@ class AbsorbingController:
             u -= self.x_mean / self.p.drift_time
         self.velocity = u
         return u
+
+
+class DrivenController:
+    """A piston that follows a signal's displacement X(t) without feedback:
+    the velocity over the coming step of length dt (the last one's) takes the
+    paddle from where it is to X(t + dt), so that it never drifts from the
+    target. It has no state of its own (nothing to checkpoint)."""
+
+    def __init__(self, paddle, state=None):
+        self.p = paddle
+
+    def state(self):
+        return {}
+
+    def command(self, t, x_disp, eta_measured, dt):
+        sig = self.p.signal
+        if dt <= 0.0:
+            return float(sig.velocity(t, self.p.ramp)[0])
+        return (float(sig.displacement(t + dt, self.p.ramp)[0]) - x_disp) / dt

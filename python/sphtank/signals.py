@@ -1,0 +1,338 @@
+"""Wave signals a piston makes other than a regular wave: irregular seas
+(JONSWAP, Pierson-Moskowitz), a solitary wave, a laboratory paddle file and a
+target elevation at the paddle.
+
+Each signal gives, at times t (numpy arrays), the target elevation at the
+paddle face eta(t) and the piston's displacement X(t) and velocity U(t).
+Components are linear waves, each turned into paddle motion by the piston's
+Biesel transfer function C0(kh) of its own frequency (the paper's Eq. 21).
+The paddle follows X(t) by its velocity, one step at a time (runner.py)."""
+import math
+import warnings
+
+import numpy as np
+
+from . import waves
+from .validate import integer, number, positive
+
+#: Spectra of IrregularWave.
+SPECTRA = ("jonswap", "pm")
+
+
+class SteepWaveWarning(UserWarning):
+    """The target wave is steeper than its breaking limit."""
+
+
+def _ramp(t, duration):
+    """r(t) = (1 - cos(pi t / T)) / 2 on [0, T], 1 after; and dr/dt."""
+    t = np.asarray(t, dtype=float)
+    if duration <= 0.0:
+        return np.ones_like(t), np.zeros_like(t)
+    a = np.clip(t / duration, 0.0, 1.0)
+    r = 0.5 * (1.0 - np.cos(math.pi * a))
+    dr = np.where((t > 0.0) & (t < duration),
+                  0.5 * math.pi / duration * np.sin(math.pi * a), 0.0)
+    return r, dr
+
+
+class _Components:
+    """A sum of linear components a_i cos(w_i t + phi_i) at the paddle face."""
+
+    def setup(self, depth, g):
+        self.depth, self.g = float(depth), float(g)
+        k = np.array([waves.wave_number(w, depth, g) for w in self.omega])
+        self.kh = k * depth
+        self.c0 = np.array([waves.piston_transfer(x) for x in self.kh])
+        self.stroke_amp = self.amp / self.c0  # displacement amplitude per component
+        return self
+
+    def _sum(self, t, coef):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        ph = np.outer(t, self.omega) + self.phase
+        return np.cos(ph) @ coef, np.sin(ph) @ coef
+
+    def elevation(self, t, ramp=0.0):
+        c, _ = self._sum(t, self.amp)
+        return _ramp(t, ramp)[0] * c
+
+    def displacement(self, t, ramp=0.0):
+        # X = sum (a/C0) sin(w t + phi): velocity in phase with the elevation
+        _, s = self._sum(t, self.stroke_amp)
+        return _ramp(t, ramp)[0] * s
+
+    def velocity(self, t, ramp=0.0):
+        c, _ = self._sum(t, self.stroke_amp * self.omega)
+        _, s = self._sum(t, self.stroke_amp)
+        r, dr = _ramp(t, ramp)
+        return r * c + dr * s
+
+    def max_stroke(self):
+        """Largest |X| over one repeat period of the signal (a bound for the
+        bed behind the paddle)."""
+        span = self.repeat_period()
+        t = np.linspace(0.0, span, int(min(2e5, 50 * span / self.peak_period())) + 2)
+        return float(np.max(np.abs(self.displacement(t))))
+
+
+class IrregularWave(_Components):
+    """An irregular sea of significant height hs [m] and peak period tp [s].
+
+    spectrum: "jonswap" (peak enhancement gamma, sigma 0.07 / 0.09 either side
+    of the peak) or "pm" (Pierson-Moskowitz), both scaled so that
+    4 sqrt(m0) = hs over the band. n components at equally spaced
+    frequencies from f_min to f_max (default 0.5 fp to 3 fp), at whole
+    multiples of their spacing df; each has the
+    amplitude sqrt(2 S(f) df) and a phase drawn uniformly from [0, 2 pi) by
+    numpy's default generator seeded with seed ("random phase" method: the
+    signal is deterministic for a seed and repeats after 1/df). Optional
+    second-order bound long waves are not included."""
+
+    def __init__(self, hs, tp, spectrum="jonswap", gamma=3.3, seed=0, n=200, f_min=None,
+                 f_max=None):
+        self.hs = positive("hs", hs, hi=100.0)
+        self.tp = positive("tp", tp, hi=1e4)
+        if spectrum not in SPECTRA:
+            raise ValueError(f"spectrum {spectrum!r} must be one of {', '.join(SPECTRA)}")
+        self.spectrum = spectrum
+        self.gamma = number("gamma", gamma, 1.0, 20.0)
+        self.seed = integer("seed", seed, 0, 2**63 - 1)
+        self.n = integer("n components", n, 1, 100000)
+        fp = 1.0 / self.tp
+        self.f_min = 0.5 * fp if f_min is None else positive("f_min", f_min)
+        self.f_max = 3.0 * fp if f_max is None else positive("f_max", f_max)
+        if not self.f_max > self.f_min:
+            raise ValueError(f"f_max {self.f_max:g} Hz must be above f_min {self.f_min:g} Hz")
+        self.df = (self.f_max - self.f_min) / self.n
+        # whole multiples of df, so that the signal repeats after 1 / df
+        self._i0 = int(round(self.f_min / self.df))
+        f = (self._i0 + 1 + np.arange(self.n)) * self.df
+        s = self.density(f)
+        self.f = f
+        self.amp = np.sqrt(2.0 * s * self.df)
+        self.omega = 2.0 * math.pi * f
+        self.phase = np.random.default_rng(self.seed).uniform(0.0, 2.0 * math.pi, self.n)
+
+    @property
+    def period(self):
+        return self.tp
+
+    def peak_period(self):
+        return self.tp
+
+    def repeat_period(self):
+        return 1.0 / self.df
+
+    def _shape(self, f):
+        fp = 1.0 / self.tp
+        base = f ** -5.0 * np.exp(-1.25 * (fp / f) ** 4)
+        if self.spectrum == "pm":
+            return base
+        sigma = np.where(f <= fp, 0.07, 0.09)
+        return base * self.gamma ** np.exp(-((f - fp) ** 2) / (2.0 * sigma ** 2 * fp ** 2))
+
+    def density(self, f):
+        """Target spectral density S(f) [m^2/Hz], normalised over the band."""
+        fb = (self._i0 + 1 + np.arange(self.n)) * self.df
+        m0 = float(np.sum(self._shape(fb)) * self.df)
+        return (self.hs / 4.0) ** 2 / m0 * self._shape(np.asarray(f, dtype=float))
+
+    def describe(self):
+        return {"type": "irregular", "hs_m": self.hs, "tp_s": self.tp,
+                "spectrum": self.spectrum, "gamma": self.gamma if self.spectrum == "jonswap"
+                else None, "seed": self.seed, "components": self.n,
+                "band_hz": [self.f_min, self.f_max], "repeat_period_s": self.repeat_period(),
+                "phases": "uniform random, numpy default_rng(seed)"}
+
+    def check_breaking(self, depth, g=waves.G):
+        kp = waves.wave_number(2 * math.pi / self.tp, depth, g)
+        steep = self.hs * kp / (2 * math.pi)
+        limit = 0.142 * math.tanh(kp * depth)
+        if steep > limit:
+            warnings.warn(f"irregular sea Hs = {self.hs:g} m, Tp = {self.tp:g} s has peak "
+                          f"steepness Hs/Lp = {steep:.3f}, above the Miche limit "
+                          f"{limit:.3f}: its highest waves will break", SteepWaveWarning,
+                          stacklevel=4)
+
+
+class SolitaryWave:
+    """A solitary wave of height H [m] made by a piston after Goring (1978):
+    the paddle moves with the water's depth-mean velocity under the wave,
+    dX/dt = c eta / (d + eta), eta = H sech^2(k (c t - X - x0)), with
+    k = sqrt(3 H / (4 d^3)) and c = sqrt(g (d + H)). The crest passes the
+    paddle's neutral position at t = t_crest (default: when eta at the paddle
+    has grown from 2e-4 H)."""
+
+    def __init__(self, height, t_crest=None):
+        self.height = positive("solitary wave height", height, hi=100.0)
+        self.t_crest = t_crest
+
+    def setup(self, depth, g):
+        d, H = float(depth), self.height
+        self.depth, self.g = d, float(g)
+        self.k = math.sqrt(3.0 * H / (4.0 * d ** 3))
+        self.c = math.sqrt(g * (d + H))
+        self.stroke_total = 2.0 * H / (self.k * d)  # Goring's stroke 2 sqrt(16 H d / 3)
+        # the crest reaches the neutral paddle at x = 0 at t_crest; start where
+        # the paddle has moved 1% of its stroke
+        self.x0 = 0.0
+        lead = math.atanh(0.9999) / (self.k * self.c)  # eta starts at 2e-4 H
+        self.t0 = self.t_crest if self.t_crest is not None else lead
+        n = 20001
+        self._t = np.linspace(0.0, 2.0 * self.t0 + 4.0 * lead, n)
+        X = np.zeros(n)
+        dt = self._t[1] - self._t[0]
+        for i in range(1, n):  # Heun on dX/dt = c eta / (d + eta)
+            f0 = self._rate(self._t[i - 1], X[i - 1])
+            f1 = self._rate(self._t[i], X[i - 1] + dt * f0)
+            X[i] = X[i - 1] + 0.5 * dt * (f0 + f1)
+        self._X = X - X[0]
+        return self
+
+    def _eta(self, t, X):
+        return self.height / np.cosh(self.k * (self.c * (t - self.t0) - X)) ** 2
+
+    def _rate(self, t, X):
+        e = self._eta(t, X)
+        return self.c * e / (self.depth + e)
+
+    @property
+    def period(self):
+        return 2.0 * math.atanh(0.9999) / (self.k * self.c)
+
+    def peak_period(self):
+        return self.period
+
+    def displacement(self, t, ramp=0.0):
+        return np.interp(t, self._t, self._X)
+
+    def velocity(self, t, ramp=0.0):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        X = self.displacement(t)
+        return np.where(t <= self._t[-1], self._rate(t, X), 0.0)
+
+    def elevation(self, t, ramp=0.0):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        return self._eta(t, self.displacement(t))
+
+    def max_stroke(self):
+        return float(self._X[-1])
+
+    def describe(self):
+        return {"type": "solitary", "height_m": self.height, "crest_time_s": self.t0,
+                "stroke_m": float(self._X[-1]), "celerity_m_s": self.c,
+                "method": "Goring (1978)"}
+
+    def check_breaking(self, depth, g=waves.G):
+        if self.height / depth > 0.78:
+            warnings.warn(f"solitary wave H/d = {self.height / depth:.2f} is above the "
+                          "breaking limit 0.78", SteepWaveWarning, stacklevel=4)
+
+
+class PaddleSeries:
+    """A piston displacement time series X(t) [m], as a laboratory paddle file
+    gives it; linearly interpolated, held at its last value after its end."""
+
+    def __init__(self, t, x):
+        t = np.asarray(t, dtype=float)
+        x = np.asarray(x, dtype=float)
+        if t.ndim != 1 or t.shape != x.shape or t.size < 2:
+            raise ValueError(f"paddle series t and x must be 1-D of the same length >= 2, "
+                             f"got {t.shape} and {x.shape}")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x))):
+            raise ValueError("paddle series has non-finite values")
+        if not np.all(np.diff(t) > 0.0):
+            raise ValueError("paddle series times must increase")
+        self.t, self.x = t, x - x[0]
+
+    @classmethod
+    def from_csv(cls, path, t_column=0, x_column=1):
+        """Two columns (time [s], displacement [m]); a header line is skipped."""
+        try:
+            data = np.genfromtxt(path, delimiter=",", skip_header=0, invalid_raise=True)
+        except (OSError, ValueError) as e:
+            raise ValueError(f"paddle file {path}: {e}") from None
+        if data.ndim == 2 and not np.all(np.isfinite(data[0])):
+            data = data[1:]
+        if data.ndim != 2 or data.shape[1] <= max(t_column, x_column):
+            raise ValueError(f"paddle file {path} needs columns {t_column} and {x_column}")
+        return cls(data[:, t_column], data[:, x_column])
+
+    def setup(self, depth, g):
+        self.depth, self.g = float(depth), float(g)
+        return self
+
+    @property
+    def period(self):
+        return float(self.t[-1] - self.t[0]) / 10.0
+
+    def peak_period(self):
+        return self.period
+
+    def displacement(self, t, ramp=0.0):
+        return np.interp(t, self.t, self.x)
+
+    def velocity(self, t, ramp=0.0):
+        slope = np.diff(self.x) / np.diff(self.t)
+        i = np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, slope.size - 1)
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        return np.where((t >= self.t[0]) & (t < self.t[-1]), slope[i], 0.0)
+
+    def elevation(self, t, ramp=0.0):
+        """Not known from a displacement file: zero (no absorption target)."""
+        return np.zeros_like(np.atleast_1d(np.asarray(t, dtype=float)))
+
+    def max_stroke(self):
+        return float(np.max(np.abs(self.x)))
+
+    def describe(self):
+        return {"type": "paddle_series", "samples": int(self.t.size),
+                "duration_s": float(self.t[-1] - self.t[0]), "max_stroke_m": self.max_stroke()}
+
+    def check_breaking(self, depth, g=waves.G):
+        pass
+
+
+class SurfaceSeries(_Components):
+    """A target elevation eta(t) [m] at the paddle, turned into paddle motion
+    by the linear transfer function component by component (its FFT, by
+    scipy, over the band f_min..f_max; default 0.1 to 3 Hz). The series
+    repeats after its duration."""
+
+    def __init__(self, t, eta, f_min=0.1, f_max=3.0):
+        from scipy import fft
+        t = np.asarray(t, dtype=float)
+        eta = np.asarray(eta, dtype=float)
+        if t.ndim != 1 or t.shape != eta.shape or t.size < 8:
+            raise ValueError("surface series t and eta must be 1-D of the same length >= 8")
+        dt = np.diff(t)
+        if not (np.all(dt > 0) and np.allclose(dt, dt[0], rtol=1e-6)):
+            raise ValueError("surface series must be sampled at a constant interval")
+        n = t.size
+        spec = fft.rfft(eta - eta.mean())
+        f = fft.rfftfreq(n, dt[0])
+        keep = (f >= f_min) & (f <= f_max) & (np.abs(spec) > 0)
+        if not np.any(keep):
+            raise ValueError(f"surface series has no content between {f_min} and {f_max} Hz")
+        self.f = f[keep]
+        self.amp = 2.0 * np.abs(spec[keep]) / n
+        self.phase = np.angle(spec[keep]) - 2.0 * math.pi * self.f * t[0]
+        self.omega = 2.0 * math.pi * self.f
+        self.df = 1.0 / (n * dt[0])
+        self.tp = 1.0 / self.f[np.argmax(self.amp)]
+
+    @property
+    def period(self):
+        return self.tp
+
+    def peak_period(self):
+        return self.tp
+
+    def repeat_period(self):
+        return 1.0 / self.df
+
+    def describe(self):
+        return {"type": "surface_series", "components": int(self.f.size),
+                "peak_period_s": self.tp, "repeat_period_s": self.repeat_period()}
+
+    def check_breaking(self, depth, g=waves.G):
+        pass

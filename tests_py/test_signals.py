@@ -1,0 +1,132 @@
+"""Wave signals (irregular, solitary, paddle and surface series) and the
+spectral analysis, against exact properties of the signals themselves."""
+import math
+
+import numpy as np
+import pytest
+
+import sphtank as st
+from sphtank import analysis, waves
+from sphtank.wavemaker import DrivenController, Paddle
+
+DEPTH = 0.45
+
+
+def sampled(w, fs=20.0, span=None):
+    span = span or w.repeat_period()
+    t = np.arange(0.0, span, 1.0 / fs)
+    return t, w.elevation(t)
+
+
+@pytest.mark.parametrize("spectrum", ["jonswap", "pm"])
+def test_irregular_sea_has_its_hs_and_is_deterministic(spectrum):
+    w = st.IrregularWave(0.06, 1.4, spectrum=spectrum, seed=3).setup(DEPTH, waves.G)
+    t, eta = sampled(w)
+    # over one repeat period every cross term integrates to zero, so the
+    # variance is sum a^2 / 2 = (Hs/4)^2 up to the sampling (20 Hz, 14 per Tp)
+    assert abs(4.0 * eta.std() / 0.06 - 1.0) < 2e-3
+    again = st.IrregularWave(0.06, 1.4, spectrum=spectrum, seed=3).setup(DEPTH, waves.G)
+    assert np.array_equal(again.elevation(t), eta)
+    other = st.IrregularWave(0.06, 1.4, spectrum=spectrum, seed=4).setup(DEPTH, waves.G)
+    assert not np.allclose(other.elevation(t), eta)
+
+
+def test_spectrum_recovers_hm0_and_tp():
+    w = st.IrregularWave(0.06, 1.4, seed=1, n=400).setup(DEPTH, waves.G)
+    t, eta = sampled(w)
+    sp = analysis.spectrum(t, eta, segment=40.0)
+    # Hm0 integrates the same variance (Welch leakage moves it by < 2%); Tp
+    # from the S^4-weighted peak, with Welch bins of 0.025 Hz (3.5% of fp)
+    assert abs(sp["hm0"] / 0.06 - 1.0) < 0.02
+    assert abs(sp["tp"] / 1.4 - 1.0) < 0.04
+    # JONSWAP (gamma 3.3): Tm-1,0 ~ 0.9 Tp, Tm02 ~ 0.78 Tp (Goda's tables),
+    # checked loosely as orderings
+    assert sp["tm02"] < sp["tm01"] < sp["tm_10"] < sp["tp"]
+
+
+def test_wave_statistics_of_a_jonswap_sea():
+    w = st.IrregularWave(0.06, 1.4, seed=2, n=400).setup(DEPTH, waves.G)
+    t, eta = sampled(w)
+    ws = analysis.wave_statistics(t, eta)
+    # a Rayleigh sea has H1/3 = 4.0 sqrt(m0) = Hm0; JONSWAP's breadth makes
+    # it 5-10% less (Goda 2000); Hmax of ~200 waves about 1.6-1.9 H1/3
+    assert 0.85 < ws["h_third"] / 0.06 < 1.02
+    assert 1.3 < ws["h_max"] / ws["h_third"] < 2.2
+    assert ws["n_waves"] > 150
+
+
+def test_incident_and_reflected_separate():
+    w = st.IrregularWave(0.05, 1.4, seed=5, n=400).setup(DEPTH, waves.G)
+    t = np.arange(0.0, w.repeat_period(), 0.05)
+    xs = (3.0, 3.25, 3.6)
+    kr = 0.3
+    k = np.array([waves.wave_number(om, DEPTH) for om in w.omega])
+    recs = []
+    for x in xs:  # incident towards +x and a reflection travelling back
+        ph_i = np.outer(t, w.omega) - k * x + w.phase
+        ph_r = np.outer(t, w.omega) + k * x + w.phase + 0.7
+        recs.append(np.cos(ph_i) @ w.amp + kr * (np.cos(ph_r) @ w.amp))
+    sep = analysis.incident_reflected(t, recs, xs, DEPTH, f_band=(0.5 / 1.4, 3 / 1.4))
+    # exact synthetic data: what remains is the band edges and left-out bins
+    assert abs(sep["kr"] - kr) < 0.01
+    assert abs(sep["hm0_incident"] / 0.05 - 1.0) < 0.02
+
+
+def test_solitary_wave_stroke_and_height():
+    w = st.SolitaryWave(0.1).setup(DEPTH, waves.G)
+    # Goring's stroke sqrt(16 H d / 3) and a crest of height H at the paddle
+    assert abs(w.max_stroke() / math.sqrt(16 * 0.1 * DEPTH / 3) - 1.0) < 0.01
+    t = np.linspace(0.0, 2 * w.t0, 2001)
+    assert abs(w.elevation(t).max() / 0.1 - 1.0) < 1e-3
+    assert np.all(w.velocity(t) >= 0.0)
+    with pytest.warns(st.SteepWaveWarning):
+        Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.SolitaryWave(0.4))
+
+
+def test_paddle_series_from_csv(tmp_path):
+    path = tmp_path / "paddle.csv"
+    path.write_text("t [s],x [m]\n0,0\n1,0.02\n2,0.0\n")
+    p = st.PaddleSeries.from_csv(str(path))
+    assert p.displacement(0.5) == pytest.approx(0.01)
+    assert p.velocity(np.array([0.5, 1.5])).tolist() == pytest.approx([0.02, -0.02])
+    with pytest.raises(ValueError, match="must increase"):
+        st.PaddleSeries([0, 1, 1], [0, 1, 2])
+    with pytest.raises(ValueError, match="non-finite"):
+        st.PaddleSeries([0, 1], [0, float("nan")])
+
+
+def test_surface_series_reproduces_its_target():
+    w = st.IrregularWave(0.04, 1.2, seed=7, n=100).setup(DEPTH, waves.G)
+    t = np.arange(0.0, w.repeat_period(), 0.05)
+    target = w.elevation(t)
+    ss = st.SurfaceSeries(t, target, f_min=0.2, f_max=4.0).setup(DEPTH, waves.G)
+    # band-limited and periodic over the record: the FFT components rebuild it
+    assert np.max(np.abs(ss.elevation(t) - target)) < 1e-3 * 0.04
+
+
+def test_driven_paddle_follows_its_displacement():
+    p = Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.IrregularWave(0.06, 1.4, seed=1))
+    c = DrivenController(p)
+    x, t, dt = 0.0, 0.0, 2e-3
+    for _ in range(2000):
+        x += c.command(t, x, 0.0, dt) * dt
+        t += dt
+        # the step's velocity lands the paddle on the target exactly
+        assert x == pytest.approx(float(p.signal.displacement(t, p.ramp)[0]), abs=1e-12)
+
+
+@pytest.mark.parametrize("bad, message", [
+    (dict(hs=-1, tp=1.4), "hs"), (dict(hs=0.05, tp=1.4, spectrum="x"), "spectrum 'x'"),
+    (dict(hs=0.05, tp=1.4, f_min=2.0, f_max=1.0), "f_max"),
+    (dict(hs=0.05, tp=1.4, gamma=0.5), "gamma"),
+])
+def test_bad_irregular_values_are_named(bad, message):
+    with pytest.raises(ValueError, match=message):
+        st.IrregularWave(**bad)
+
+
+def test_signals_need_a_piston():
+    with pytest.raises(ValueError, match="made by a piston"):
+        Paddle("flap", 0.0, 0.0, 0.8, DEPTH, wave=st.IrregularWave(0.05, 1.4))
+    with pytest.raises(ValueError, match="needs a target elevation"):
+        Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.SolitaryWave(0.05), absorbing=True)
