@@ -104,14 +104,32 @@ static int dset_write(hid_t loc, const char *name, hid_t type, size_t rows, size
     int ok;
     dims[0] = rows;
     dims[1] = cols;
+    hid_t dcpl = H5P_DEFAULT;
     sp = H5Screate_simple(cols > 1 ? 2 : 1, dims, NULL);
     if (sp < 0)
         return 0;
-    ds = H5Dcreate2(loc, name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (rows * cols > 0) {
+        /* a Fletcher-32 checksum per chunk: HDF5 checks it on every read, so
+         * a damaged checkpoint fails to load instead of resuming garbage */
+        hsize_t chunk[2];
+        chunk[0] = rows < 65536 ? rows : 65536;
+        chunk[1] = cols;
+        dcpl = H5Pcreate(H5P_DATASET_CREATE);
+        if (dcpl < 0 || H5Pset_chunk(dcpl, cols > 1 ? 2 : 1, chunk) < 0 ||
+            H5Pset_fletcher32(dcpl) < 0) {
+            if (dcpl >= 0)
+                H5Pclose(dcpl);
+            H5Sclose(sp);
+            return 0;
+        }
+    }
+    ds = H5Dcreate2(loc, name, type, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     ok = ds >= 0 && (rows * cols == 0 || H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                                                  data) >= 0);
     if (ds >= 0)
         H5Dclose(ds);
+    if (dcpl != H5P_DEFAULT)
+        H5Pclose(dcpl);
     H5Sclose(sp);
     return ok;
 }

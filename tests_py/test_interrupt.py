@@ -168,3 +168,44 @@ def test_sigterm_acts_within_seconds_at_a_tiny_dt(tmp_path):
     assert p.wait(timeout=60) == 143
     assert time.monotonic() - t0 < 10.0
     assert os.path.exists(os.path.join(d, "checkpoint.h5"))
+
+
+def _stopped_run(tmp_path, script):
+    d = str(tmp_path / "cut")
+    p = cli("run", script, "--t-end", "5", "--dx", "0.04", "--threads", "1", "--out", d,
+            "--quiet", "--max-wall", "0.5")
+    assert p.wait(timeout=300) == 3, p.stderr.read()
+    return d
+
+
+def test_resume_refuses_an_edited_case(tmp_path):
+    src = os.path.join(os.path.dirname(st.__file__), "cases", "still_water.py")
+    script = tmp_path / "my_case.py"
+    with open(src) as fh:
+        text = fh.read()
+    script.write_text(text)
+    d = _stopped_run(tmp_path, str(script))
+    # one gauge more after the run: its checkpoint no longer fits the scene
+    assert "        s.fill()\n" in text
+    script.write_text(text.replace("        s.fill()\n", "        s.fill()\n        s.gauge(0.05)\n", 1))
+    with open(os.path.join(d, "gauges.csv")) as fh:
+        before = fh.read()
+    r = cli("run", "--resume", d, "--quiet")
+    err = r.stderr.read()
+    assert r.wait(timeout=300) == 2, err
+    assert "differs from the checkpoint's in gauges" in err and "Traceback" not in err
+    with open(os.path.join(d, "gauges.csv")) as fh:
+        assert fh.read() == before  # nothing rewritten
+
+
+def test_resume_refuses_a_damaged_checkpoint(tmp_path):
+    d = _stopped_run(tmp_path, "still_water")
+    path = os.path.join(d, "checkpoint.h5")
+    size = os.path.getsize(path)
+    with open(path, "r+b") as fh:  # bytes inside the particle data
+        fh.seek(size // 2)
+        fh.write(os.urandom(64))
+    r = cli("run", "--resume", d, "--quiet")
+    err = r.stderr.read()
+    assert r.wait(timeout=300) == 2, err
+    assert "Traceback" not in err and "--resume" in err

@@ -274,7 +274,8 @@ class Runner:
             "ns_per_particle_step_wall": 1e9 * wall / max(steps * sim.stats()["n"], 1)}]
 
     def checkpoint(self):
-        meta = dict(self.meta, runner=self._state(), t_end=self.t_end)
+        meta = dict(self.meta, runner=self._state(), t_end=self.t_end,
+                    scene=_fingerprint(self.built))
         self.sim.write_checkpoint(os.path.join(self.out_dir, CHECKPOINT), json.dumps(meta))
 
     @staticmethod
@@ -293,6 +294,7 @@ class Runner:
             self.mass0 = math.fsum(self.sim.particles.mass)
         else:
             self.sim, meta = resume
+            _check_same_scene(meta, self.built, self.sim)
             st = meta["runner"]
             self.mass0 = st["mass0"]
         # paddles moved step by step from here: absorbing ones (Eq. 26) and
@@ -527,6 +529,35 @@ SLICE_PARTICLE_STEPS = 2_000_000
 #: ask for: 1e8 steps of 20k particles take about a week on two cores.
 MAX_STEPS = 1e8
 MAX_EVENTS = 1e6
+
+
+def _fingerprint(built):
+    """What a checkpoint records of its scene, so that a resume can tell that
+    the scene rebuilt from the case is the one that was run."""
+    return {"description": output._clean(built.scene), "config": output._clean(built.config),
+            "particles": len(built.x)}
+
+
+def _check_same_scene(meta, built, sim):
+    """Refuses to resume a checkpoint into a scene other than its own (an
+    edited case script, a checkpoint copied from another run), naming what
+    differs."""
+    saved = meta.get("scene")
+    now = _fingerprint(built)
+    if sim.stats()["n"] != now["particles"]:
+        raise ValueError(f"the checkpoint holds {sim.stats()['n']} particles but the scene "
+                         f"rebuilt from its case has {now['particles']}: it belongs to "
+                         "another run or the case changed since")
+    if saved is None:
+        return  # written before checkpoints recorded their scene
+    differ = sorted(k for k in set(saved["description"]) | set(now["description"])
+                    if saved["description"].get(k) != now["description"].get(k))
+    differ += sorted(f"physics {k}" for k in set(saved["config"]) | set(now["config"])
+                     if saved["config"].get(k) != now["config"].get(k))
+    if differ:
+        raise ValueError(f"the scene rebuilt from the case differs from the checkpoint's in "
+                         f"{', '.join(differ)}: the case changed since the run (or the "
+                         "checkpoint is another run's); start a new run")
 
 
 def _check_counts(built, t_end, output_every, gauge_every, checkpoint_every):
