@@ -1,7 +1,8 @@
 """Wave propagation over an impermeable trapezoidal sea dike (paper Fig. 6-8,
 after Li, Troch & De Rouck 2004): regular waves H = 0.16 m, T = 2.0 s in a
 6.3 m x 1.0 m domain, SPS turbulence on, gauges WG2 (x = 2.02 m) and WG3
-(x = 3.81 m), overtopping volume behind the crest.
+(x = 3.81 m), the overtopping volume across the crest's landward end, the
+run-up on the dike's face and the water's force on the dike.
 
 The reference paper prints neither the dike geometry nor the water depth,
 and Li et al.'s paper could not be consulted here: both are assumptions,
@@ -56,7 +57,9 @@ class Seawall(Case):
         s.physics(sps=True, coefsound=20.0)
         for x in GAUGES:
             s.gauge(x, name=f"eta_x{x:.2f}")
-        s.sampler("overtopped_volume [m^3/m]", overtopped)
+        s.overtopping(CREST_END, name="crest")  # across the landward end of the crest
+        s.runup("dike")
+        s.force("dike")
         s.domain_top = HEIGHT + 0.5
         return s
 
@@ -66,9 +69,16 @@ class Seawall(Case):
             st = gauge_stats(result, x, WAVE, DEPTH, t0=arrival(x, WAVE, DEPTH))
             out.update({f"{label}_{k}": v for k, v in st.items()
                         if k in ("height_m", "height_error", "period_s", "Ar", "Pd")})
-        vol = result.column("overtopped_volume")
-        out["overtopping_volume_m3_per_m"] = float(vol[-1] - vol[0])
-        out["overtopped"] = bool(vol[-1] - vol[0] > 0.0)
+        vol = result.column("crest_volume")
+        out["overtopping_volume_m3_per_m"] = float(vol[-1])
+        out["overtopped"] = bool(vol[-1] > 0.0)
+        # the water that stays in the lee (it can also flow back over the crest)
+        out["lee_volume_m3_per_m"] = overtopped(result.sim) if result.sim else None
+        t0 = arrival(GAUGES[-1], WAVE, DEPTH)
+        keep = result.t >= t0
+        out["runup_max_m"] = float(np.nanmax(result.column("runup_dike")[keep]))
+        out["force_dike_x_max_N_per_m"] = float(np.nanmax(result.column("force_dike_x")[keep]))
+        out["force_dike_z_min_N_per_m"] = float(np.nanmin(result.column("force_dike_z")[keep]))
         return out
 
     def plot(self, results, path):

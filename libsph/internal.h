@@ -9,6 +9,18 @@
 
 #define SPH_MSG_LEN 512
 #define SPH_MAX_ZONES 8
+#define SPH_MAX_SECTIONS 16
+
+/* An overtopping section (measures.c). */
+typedef struct sph_section {
+    double x, zmin, zmax, volume;
+} sph_section;
+
+/* A group of wall particles whose load is measured: member[id] != 0. */
+typedef struct sph_group {
+    uint8_t *member;
+    size_t n_ids;
+} sph_group;
 
 /* Every failure goes through here (one breakpoint catches them all): formats
  * the message into the thread's last-error buffer and, if sim is not NULL,
@@ -125,6 +137,10 @@ struct sph_sim {
 
     sph_damping_zone zones[SPH_MAX_ZONES];
     size_t nzones;
+    sph_section sections[SPH_MAX_SECTIONS];
+    size_t nsections;
+    sph_group *groups;
+    size_t ngroups;
 
     double t;
     long step;
@@ -166,6 +182,10 @@ void sph_filter_run(sph_sim *sim, int type, size_t *n_fallback);
 
 /* Applies all damping zones after a step of length dt (damping.c). */
 void sph_damping_run(sph_sim *sim, double dt);
+
+/* Adds the volume that crossed each section during the step just taken
+ * (measures.c); needs the positions at the step's start (x0, z0). */
+void sph_measure_sections_step(sph_sim *sim);
 
 /* Ensures the neighbour lists are valid for the current positions. */
 sph_status sph_sim_refresh(sph_sim *sim);

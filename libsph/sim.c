@@ -122,6 +122,9 @@ void sph_sim_free(sph_sim *s)
     if (!s)
         return;
     free(s->block);
+    while (s->ngroups)
+        free(s->groups[--s->ngroups].member);
+    free(s->groups);
     free(s->bodies);
     free(s->stage);
     sph_neighbors_free(s->nb);

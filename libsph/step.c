@@ -392,6 +392,8 @@ sph_status sph_sim_step(sph_sim *s)
         sph_damping_run(s, dt);
         s->t_damping += sph_wtime() - t0;
     }
+    if (s->nsections)
+        sph_measure_sections_step(s);
     s->t += dt;
     s->step++;
     s->dt_last = dt;

@@ -14,6 +14,7 @@
 #include "sph/filter.h"
 #include "sph/damping.h"
 #include "sph/gauges.h"
+#include "sph/measures.h"
 #include "sph/waves.h"
 #include "sph/io.h"
 

@@ -47,13 +47,15 @@ def layers(p0, p1, normal, dx, n_layers=2):
     return np.vstack(out)
 
 
-def dedup(points, tol):
-    """Drops points closer than about tol to an earlier one (first kept)."""
+def dedup(points, tol, return_index=False):
+    """Drops points closer than about tol to an earlier one (first kept);
+    with return_index, also the indices of the points kept."""
     if len(points) == 0:
-        return points
+        return (points, np.zeros(0, dtype=np.int64)) if return_index else points
     keys = np.floor(points / tol + 0.5).astype(np.int64)
     _, first = np.unique(keys, axis=0, return_index=True)
-    return points[np.sort(first)]
+    keep = np.sort(first)
+    return (points[keep], keep) if return_index else points[keep]
 
 
 def signed_area(poly):

@@ -216,6 +216,8 @@ class Runner:
         for zn in b.zones:
             sim.add_damping_zone(zn["x_start"], zn["x_end"], zn["alpha"], zn["tau"])
         sim.sort()  # so that samplers see the active particles at t = 0
+        for m in b.measures:
+            m.attach(sim, b, None)
         return sim
 
     def _header(self):
@@ -227,6 +229,7 @@ class Runner:
             name = "paddle" if len(b.paddles) == 1 else f"paddle{p.body}"
             h.append(f"{name}_x [m]")
         h += [column for column, _ in b.samplers]
+        h += [column for m in b.measures for column in m.columns]
         return h
 
     def _paddle_displacement(self, p):
@@ -250,6 +253,8 @@ class Runner:
                 row.extend([float("nan")] * 3)
         row += [self._paddle_displacement(p) for p in b.paddles]
         row += [float(fn(sim)) for _, fn in b.samplers]
+        for m in b.measures:
+            row += m.sample(sim)
         self.rows.append(row)
 
     # --- checkpoints ------------------------------------------------------------
@@ -260,6 +265,7 @@ class Runner:
                 "checkpoint_every": self.checkpoint_every,
                 "since_feedback": self.since_feedback, "wall_s": self.wall_before,
                 "output_s": self.output_s, "mass0": self.mass0,
+                "measures": [m.state(self.sim) for m in self.built.measures],
                 "segments": self._segments()}
 
     def _segments(self):
@@ -296,6 +302,8 @@ class Runner:
             self.sim, meta = resume
             _check_same_scene(meta, self.built, self.sim)
             st = meta["runner"]
+            for m, ms in zip(b.measures, st.get("measures", [])):
+                m.attach(self.sim, b, ms)
             self.mass0 = st["mass0"]
         # paddles moved step by step from here: absorbing ones (Eq. 26) and
         # those following a signal (irregular, solitary, a paddle file)

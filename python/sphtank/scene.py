@@ -91,6 +91,7 @@ class Scene:
         self.domain_top = None
         self._velocity = None
         self.samplers = []
+        self.measures = []  # structures.py: overtopping, forces, pressures, run-up
 
     @property
     def wall_layers(self):
@@ -218,6 +219,41 @@ class Scene:
         self.probes.append({"x": x, "z": z, "tag": f"x{x:.2f}_z{z:.2f}"})
         return self
 
+    def overtopping(self, x, z_min=None, z_max=None, name=None):
+        """Volume of water that crosses the vertical section at x between
+        z_min and z_max (default: the whole height) per metre of width:
+        columns `{name}_volume [m3/m]` (cumulative) and `{name}_q [m3/s/m]`
+        (mean discharge since the previous sample)."""
+        from .structures import Overtopping
+        self.measures.append(Overtopping(x, z_min, z_max, name))
+        return self
+
+    def force(self, solid, about=None, name=None):
+        """Horizontal and vertical force per metre [N/m] of the water's
+        pressure on the solid of that name, and its moment about the point
+        `about` (default the solid's lowest seaward vertex) [N m/m],
+        counter-clockwise positive: columns `force_{name}_x`, `_z`,
+        `moment_{name}`."""
+        from .structures import Force
+        self.measures.append(Force(solid, about, name))
+        return self
+
+    def pressure_sensor(self, x, z, name=None):
+        """Pressure on a wall face at (x, z) as a flush transducer reads it
+        [Pa]: column `pressure_{name}`."""
+        from .structures import PressureSensor
+        self.measures.append(PressureSensor(x, z, name))
+        return self
+
+    def runup(self, solid, layer=None, name=None):
+        """Run-up on a solid's face: the highest point where the water lies
+        within `layer` of the face (default 2 dx, like a run-up wire 2 dx
+        above a slope), above the still-water level [m]: column
+        `runup_{name}`."""
+        from .structures import Runup
+        self.measures.append(Runup(solid, layer, name))
+        return self
+
     def initial_velocity(self, fn):
         """fn(x, z) -> (u, w) arrays: the fluid's velocity at t = 0."""
         if not callable(fn):
@@ -304,19 +340,24 @@ class Scene:
         right = x1 + 2.0 * dx
         nl = self.wall_layers
         pts = [geometry.layers((left, self.bed), (right, self.bed), (0.0, 1.0), dx, nl)]
+        labels = [np.full(len(pts[0]), -1)]  # the solid each point belongs to
         paddle_at_left = any(abs(p.x - x0) < 1e-9 for p in self.paddles)
         if tank["left_wall"] and not paddle_at_left:
             pts.append(geometry.layers((x0, self.bed), (x0, top), (1.0, 0.0), dx, nl))
+            labels.append(np.full(len(pts[-1]), -1))
         if tank["right_wall"]:
             pts.append(geometry.layers((x1, self.bed), (x1, top), (-1.0, 0.0), dx, nl))
-        for s in self._solids:
+            labels.append(np.full(len(pts[-1]), -1))
+        for si, s in enumerate(self._solids):
             poly = s["poly"]
             for (a, b), n in zip(zip(poly, np.roll(poly, -1, axis=0)),
                                  geometry.outward_normals(poly)):
                 if max(a[1], b[1]) <= self.bed + 1e-9:
                     continue  # lies on the bed
                 pts.append(geometry.layers(a, b, n, dx, nl))
-        return geometry.dedup(np.vstack(pts), 0.5 * dx)
+                labels.append(np.full(len(pts[-1]), si))
+        kept, index = geometry.dedup(np.vstack(pts), 0.5 * dx, return_index=True)
+        return kept, np.concatenate(labels)[index]
 
     def build(self):
         """Checks the scene and places its particles; raises ValueError with a
@@ -336,7 +377,7 @@ class Scene:
         fluid = self._fluid_points(tank, self._solids)
         if len(fluid) == 0:
             raise ValueError("the fluid regions contain no lattice point at this dx")
-        bound = self._boundary_points(tank)
+        bound, solid_of = self._boundary_points(tank)
         # moving bodies
         bodies, moving, body_of = [], [], []
         for i, p in enumerate(self.paddles):
@@ -376,7 +417,13 @@ class Scene:
         config = self._config(xs.min() - margin - 4.0 * max([0.0] + [p.stroke for p in self.paddles]),
                               xs.max() + margin, zs.min() - margin, max(zmax, zs.max() + margin))
         make_config(config)  # the library's own range checks, before anything runs
+        # particle ids are the order of adding: fluid, then walls, then paddles
+        ids = {s["name"]: (len(fluid) + np.nonzero(solid_of == i)[0]).astype(np.int32)
+               for i, s in enumerate(self._solids)}
+        for m in self.measures:
+            m.check(self, ids)
         return Built(x=xs, z=zs, u=u, w=w, kind=kind, body=body, bodies=bodies,
+                     measures=self.measures, solid_ids=ids,
                      paddles=self.paddles, samplers=self.samplers,
                      zones=self.zones, gauges=self.gauges, probes=self.probes, config=config,
                      level=self.level, scene=self.describe())
@@ -415,4 +462,5 @@ class Scene:
                        for f in self._fluids],
             "paddles": [p.describe() for p in self.paddles], "damping_zones": self.zones,
             "gauges": self.gauges, "probes": self.probes, "physics": self.options,
+            "measures": [m.describe() for m in self.measures],
         }

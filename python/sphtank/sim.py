@@ -190,6 +190,40 @@ class Simulation:
                                              dt))
         return dt[0], list(dx), list(z)
 
+    # --- structures (measures.h) ----------------------------------------------
+    def add_section(self, x, zmin, zmax, volume0=0.0):
+        """An overtopping section; returns its handle."""
+        h = ffi.new("int32_t *")
+        self._check(lib.sph_measure_add_section(self._h, float(x), float(zmin), float(zmax),
+                                                float(volume0), h))
+        return h[0]
+
+    def section_volume(self, handle):
+        out = ffi.new("double *")
+        self._check(lib.sph_measure_section(self._h, int(handle), out))
+        return out[0]
+
+    def add_group(self, ids):
+        """A group of wall particles by id; returns its handle."""
+        ids = np.ascontiguousarray(ids, dtype=np.int32)
+        h = ffi.new("int32_t *")
+        self._check(lib.sph_measure_add_group(self._h, ids.size,
+                                              ffi.cast("int32_t *", ids.ctypes.data), h))
+        return h[0]
+
+    def force(self, group, xm=0.0, zm=0.0):
+        """(Fx, Fz, moment about (xm, zm)) of the water on a group [N/m, N m/m]."""
+        fx, fz, m = ffi.new("double *"), ffi.new("double *"), ffi.new("double *")
+        self._check(lib.sph_measure_force(self._h, int(group), float(xm), float(zm), fx, fz,
+                                          m))
+        return fx[0], fz[0], m[0]
+
+    def wall_pressure(self, x, z):
+        """Pressure on a wall face at (x, z) [Pa]."""
+        out = ffi.new("double *")
+        self._check(lib.sph_measure_wall_pressure(self._h, float(x), float(z), out))
+        return out[0]
+
     def check_dt(self):
         """Raises SphTimeStepError, as step() would, if a fixed dt is above the
         stability limit of the present state; takes no step."""
