@@ -123,7 +123,7 @@ def plot(rows, path):
         a.annotate(r["label"], (r["wall_s"], 100 * abs(r["height_error_3L"])), fontsize=6,
                    xytext=(3, 3), textcoords="offset points")
     a.set_xscale("log")
-    a.set_xlabel("wall time [s], 2 threads")
+    a.set_xlabel("wall time [s]")
     a.set_ylabel("|wave height error| at 3 wavelengths [%]")
     a.axhline(5, color="k", lw=0.6, ls="--")
     a.axhline(2, color="k", lw=0.6, ls=":")
@@ -133,7 +133,8 @@ def plot(rows, path):
 
 def table(rows, machine=None):
     """Markdown table; machine is the one the rows were measured on."""
-    where = f"Machine: {machine['cpu']}, {machine['cores']} cores, 2 threads. " if machine else ""
+    where = (f"Machine: {machine['cpu']}, {machine['cores']} cores, "
+             f"{machine.get('threads', 2)} thread(s). ") if machine else ""
     lines = [where + "Baseline: " + ", ".join(f"{k} {v}" for k, v in BASELINE.items()) + ".", "",
              "| run | H/dx | particles | steps | wall [s] | ns/particle-step | height err 1L | "
              "height err 3L | period err 3L | Kr |", "|---|---|---|---|---|---|---|---|---|---|"]
@@ -177,7 +178,7 @@ def main(argv=None):
     import sphtank as st
     from bench import machine
     st.set_threads(1 if args.quick else args.threads)  # quick: a smoke test beside other tests
-    here = machine()
+    here = dict(machine(), threads=1 if args.quick else args.threads)
     rows = []
     res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
     if args.quick:

@@ -126,6 +126,8 @@ struct sph_sim {
     double *xref, *zref;
     int32_t *perm;
     void *block; /* the one allocation holding all the arrays above (sim.c) */
+    void **retired; /* earlier blocks, kept for the views into them */
+    size_t nretired;
 
     sph_neighbors *nb;
     int need_rebuild;

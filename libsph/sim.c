@@ -46,7 +46,8 @@ static int particle_arrays(sph_sim *s, void **a[SPH_N_ARRAYS], size_t size[SPH_N
  * than the one before: arrays allocated one by one are all page aligned
  * alike, and a loop streaming a dozen of them then misses in the 8-way L1
  * sets and stalls on 4K aliasing (measured: the integration loop took 12% of
- * a flume step, 2% after). The old block is freed only on success. */
+ * a flume step, 2% after). The old block is kept until sph_sim_free, so
+ * that views taken before stay readable. */
 static sph_status grow(sph_sim *s, size_t cap)
 {
     void **arr[SPH_N_ARRAYS];
@@ -76,7 +77,16 @@ static sph_status grow(sph_sim *s, size_t cap)
             memcpy(p, *arr[k], s->cap * size[k]);
         *arr[k] = p;
     }
-    free(s->block);
+    if (s->block) {
+        /* views handed out before stay readable until sph_sim_free */
+        void **r = realloc(s->retired, (s->nretired + 1) * sizeof *r);
+        if (!r) {
+            free(block);
+            return sph_fail(s, SPH_ENOMEM, "out of memory for %zu particles", cap);
+        }
+        s->retired = r;
+        s->retired[s->nretired++] = s->block;
+    }
     s->block = block;
     s->cap = cap;
     return SPH_OK;
@@ -122,6 +132,9 @@ void sph_sim_free(sph_sim *s)
     if (!s)
         return;
     free(s->block);
+    while (s->nretired)
+        free(s->retired[--s->nretired]);
+    free(s->retired);
     while (s->ngroups)
         free(s->groups[--s->ngroups].member);
     free(s->groups);

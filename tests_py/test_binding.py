@@ -77,3 +77,25 @@ def test_version_and_threads():
     assert st.set_threads(None) >= 1
     with pytest.raises(ValueError, match="threads 0"):
         st.set_threads(0)
+
+
+def test_particle_views_outlive_their_simulation_safely():
+    import gc
+    from sphtank.sim import BOUNDARY, FLUID
+    sim = st.Simulation({"xmin": -1, "xmax": 2, "zmin": -1, "zmax": 2})
+    sim.add_particles(np.linspace(0.1, 0.9, 50), np.full(50, 0.5), np.full(50, FLUID))
+    x = sim.particles.x
+    expect = x.copy()
+    del sim
+    gc.collect()
+    # the view holds the simulation: its memory is still there
+    assert np.array_equal(x, expect)
+    sim = x._owner
+    old = sim.particles.x
+    sim.add_particles(np.linspace(0.1, 0.9, 5000), np.full(5000, 0.6),
+                      np.full(5000, BOUNDARY))  # grows the store
+    # the old view still reads the values it had, and refuses writes
+    assert np.array_equal(old, expect)
+    with pytest.raises(ValueError, match="read-only"):
+        old[0] = 1.0
+    assert sim.particles.n == 5050

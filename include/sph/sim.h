@@ -118,9 +118,11 @@ sph_status sph_sim_add_particles(sph_sim *sim, size_t n, const double *x,
 sph_status sph_sim_set_hydrostatic(sph_sim *sim, double z_surface, int set_mass);
 
 /* Fills view with pointers to the particle arrays. The pointers stay valid
- * until the next sph_sim_add_particles or sph_sim_free; steps re-sort the
- * contents in place (use id to follow a particle). Writing through them is
- * allowed between steps. */
+ * until the next sph_sim_add_particles or sph_sim_reserve that grows the
+ * store; after it they still point to readable memory (the values at that
+ * moment) until sph_sim_free, but no longer to the particles. Steps re-sort
+ * the contents in place (use id to follow a particle). Writing through them
+ * is allowed between steps. */
 void sph_sim_particles(sph_sim *sim, sph_particles *view);
 
 /* Sorts the particles by cell and builds the neighbour lists now (steps do

@@ -1,5 +1,7 @@
 """Thin object wrapper of an ``sph_sim`` handle with zero-copy numpy views of
 the particle arrays that libsph owns."""
+import weakref
+
 import numpy as np
 
 from ._lib import check, ffi, lib
@@ -75,16 +77,29 @@ class Particles:
     FIELDS = ("x", "z", "u", "w", "rho", "p", "mass")
     INT_FIELDS = ("kind", "body", "id")
 
-    def __init__(self, view):
+    def __init__(self, view, owner=None):
+        if owner is not None and len(owner._views) > 256:  # forget the views gone
+            owner._views = [r for r in owner._views if r() is not None]
         n = view.n
         self.n = n
         self.n_active = view.n_active
-        for name in self.FIELDS:
+        for name in self.FIELDS + self.INT_FIELDS:
             ptr = getattr(view, name)
-            setattr(self, name, np.frombuffer(ffi.buffer(ptr, 8 * n), dtype=np.float64))
-        for name in self.INT_FIELDS:
-            ptr = getattr(view, name)
-            setattr(self, name, np.frombuffer(ffi.buffer(ptr, 4 * n), dtype=np.int32))
+            size, dtype = (8, np.float64) if name in self.FIELDS else (4, np.int32)
+            arr = np.frombuffer(ffi.buffer(ptr, size * n), dtype=dtype).view(_View)
+            arr._owner = owner
+            if owner is not None:
+                owner._views.append(weakref.ref(arr))
+            setattr(self, name, arr)
+
+
+class _View(np.ndarray):
+    """A numpy view of libsph's memory that keeps its Simulation alive (so the
+    memory cannot be freed under it); made read-only when libsph moves the
+    particles to a larger store, so that a stale view cannot be written."""
+
+    def __array_finalize__(self, obj):
+        self._owner = getattr(obj, "_owner", None)
 
 
 class Simulation:
@@ -98,6 +113,17 @@ class Simulation:
             check(lib.sph_sim_create(out, ffi.new("sph_config *", cfg)))
             _handle = out[0]
         self._h = ffi.gc(_handle, lib.sph_sim_free)
+        self._views = []  # weak references to the views handed out
+
+    def _retire_views(self):
+        """Before libsph may move the particles: the views taken so far keep
+        reading the old values (libsph keeps that memory) but can no longer
+        be written."""
+        for ref in self._views:
+            v = ref()
+            if v is not None:
+                v.flags.writeable = False
+        self._views = []
 
     def _check(self, status):
         check(status)
@@ -110,6 +136,7 @@ class Simulation:
         return config_to_dict(cfg[0])
 
     def reserve(self, n):
+        self._retire_views()
         self._check(lib.sph_sim_reserve(self._h, int(n)))
 
     def add_body(self, xc, zc):
@@ -118,6 +145,7 @@ class Simulation:
         return out[0]
 
     def add_particles(self, x, z, kind, body=None, u=None, w=None, rho=None, mass=None):
+        self._retire_views()
         n = np.asarray(x).size
         keep = []
 
@@ -143,7 +171,7 @@ class Simulation:
     def particles(self):
         view = ffi.new("sph_particles *")
         lib.sph_sim_particles(self._h, view)
-        return Particles(view)
+        return Particles(view, owner=self)
 
     # --- bodies and damping -------------------------------------------------
     def set_body_velocity(self, body, vx, vz=0.0, omega=0.0):
