@@ -117,3 +117,13 @@ def test_preview_draws_the_layout_without_running(tmp_path):
 def test_version_flag():
     r = run(SPHTANK, "--version")
     assert r.returncode == 0 and r.stdout.startswith("sphtank ")
+
+
+def test_a_broken_case_script_or_a_folder_is_one_line(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text("raise RuntimeError('oops')\n")
+    for arg, message in ((str(bad), "failed to load: RuntimeError: oops"),
+                         (str(tmp_path) + os.sep, "is not a file")):
+        r = run(SPHTANK, "run", arg)
+        assert r.returncode == 2 and message in r.stderr, r.stderr
+        assert "Traceback" not in r.stderr

@@ -88,3 +88,21 @@ def test_too_shallow_walls_are_refused():
 def test_bad_scenes_raise_before_running(build, message):
     with pytest.raises(ValueError, match=message):
         build()
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda s: s.gauge(1.0, name="a,b"), "without commas"),
+    (lambda s: s.gauge(1.0, name="a\nb"), "line breaks"),
+    (lambda s: (s.gauge(1.0), s.gauge(1.001)), "share the column name 'eta_x1.00'"),
+    (lambda s: s.probe(1.0, 5.0), "outside the tank"),
+    (lambda s: (s.solid([(0.8, 0), (0.8, 0.1), (1.2, 0.1), (1.2, 0)], name="box"),
+                s.probe(1.0, 0.05)), "inside solid 'box'"),
+    (lambda s: s.damping_zone(10.0, 12.0), "outside the tank"),
+])
+def test_bad_gauges_probes_and_zones_are_refused(edit, message):
+    s = st.Scene(dx=0.05, depth=0.3)
+    s.tank(length=2.0, height=0.5)
+    s.fill()
+    with pytest.raises(ValueError, match=message):
+        edit(s)
+        s.build()

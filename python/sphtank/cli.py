@@ -38,10 +38,16 @@ def load_case(name):
     if name.endswith(".py") or os.path.sep in name:
         if not os.path.exists(name):
             raise ValueError(f"case script {name} does not exist")
+        if not os.path.isfile(name):
+            raise ValueError(f"case script {name} is not a file")
         spec = importlib.util.spec_from_file_location(
             os.path.splitext(os.path.basename(name))[0], name)
         module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
+        try:
+            spec.loader.exec_module(module)
+        except Exception as e:  # a user's script: report its error in one line
+            raise ValueError(f"case script {name} failed to load: "
+                             f"{type(e).__name__}: {e}") from None
         if hasattr(module, "CASE"):
             module.CASE.source = os.path.abspath(name)  # for --resume
     else:
@@ -176,6 +182,14 @@ def _one_line_warning(message, category, filename, lineno, line=None):
 
 
 def main(argv=None):
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:  # before a run's own handler is in place
+        print("sphtank: interrupted", file=sys.stderr)
+        return EXIT_CODES["SIGINT"]
+
+
+def _main(argv=None):
     warnings.formatwarning = _one_line_warning
     parser = _Parser(prog="sphtank", description="SPH numerical wave flume")
     parser.add_argument("--version", action="version", version=f"sphtank {version()}")

@@ -48,6 +48,14 @@ def _vertices(vertices, what):
         raise ValueError(f"{what} vertices {vertices!r} must be a list of (x, z) pairs") from None
 
 
+def _column_name(what, name):
+    """A name that becomes a gauges.csv column must keep the CSV readable."""
+    bad = [c for c in ',"\n\r[]' if c in name]
+    if not name.strip() or bad:
+        raise ValueError(f"{what} name {name!r} must be non-empty without commas, quotes, "
+                         "brackets or line breaks (it heads a gauges.csv column)")
+
+
 class Built:
     """A scene turned into particles: what Runner needs."""
 
@@ -210,7 +218,9 @@ class Scene:
     def gauge(self, x, name=None):
         """Free-surface elevation gauge at x (column eta_x{x:.2f} [m])."""
         x = number("gauge x", x)
-        self.gauges.append({"x": x, "name": str(name) if name else f"eta_x{x:.2f}"})
+        name = str(name) if name else f"eta_x{x:.2f}"
+        _column_name("gauge", name)
+        self.gauges.append({"x": x, "name": name})
         return self
 
     def probe(self, x, z):
@@ -409,8 +419,18 @@ class Scene:
                 raise ValueError(f"gauge at x = {gauge['x']:g} is outside the tank "
                                  f"({tank['x0']:g}, {tank['x1']:g})")
         for pr in self.probes:
-            if not (tank["x0"] < pr["x"] < tank["x1"] and self.bed < pr["z"]):
+            if not (tank["x0"] < pr["x"] < tank["x1"] and self.bed < pr["z"] <
+                    self.bed + tank["height"]):
                 raise ValueError(f"probe at ({pr['x']:g}, {pr['z']:g}) is outside the tank")
+            for sol in self._solids:
+                if geometry.inside_polygon(np.array([[pr["x"], pr["z"]]]), sol["poly"])[0]:
+                    raise ValueError(f"probe at ({pr['x']:g}, {pr['z']:g}) is inside solid "
+                                     f"'{sol['name']}': it would record nothing")
+        for zn in self.zones:
+            lo, hi = sorted((zn["x_start"], zn["x_end"]))
+            if hi <= tank["x0"] or lo >= tank["x1"]:
+                raise ValueError(f"damping zone [{zn['x_start']:g}, {zn['x_end']:g}] lies "
+                                 f"outside the tank [{tank['x0']:g}, {tank['x1']:g}]")
         top = self.bed + tank["height"]
         zmax = self.domain_top if self.domain_top is not None else top + 0.5 * tank["height"]
         margin = 4.0 * dx
@@ -422,6 +442,12 @@ class Scene:
                for i, s in enumerate(self._solids)}
         for m in self.measures:
             m.check(self, ids)
+        names = [g["name"] for g in self.gauges] + [c for c, _ in self.samplers] + \
+            [c.split(" [")[0] for m in self.measures for c in m.columns]
+        dup = sorted({c for c in names if names.count(c) > 1})
+        if dup:
+            raise ValueError(f"two gauges or measures share the column name "
+                             f"{dup[0]!r}: give one a name=")
         return Built(x=xs, z=zs, u=u, w=w, kind=kind, body=body, bodies=bodies,
                      measures=self.measures, solid_ids=ids,
                      paddles=self.paddles, samplers=self.samplers,
