@@ -19,15 +19,28 @@ class WaveFlume(Case):
     # H/dx 1.7: the same metrics as dx = 0.025 m (README) at a third of the cost
     coarse_dx = 0.04
     output_every = 0.5
-    t_end = arrival(GAUGES[-1], WAVE, DEPTH) + (PERIODS + 0.5) * WAVE.period
-    paper_t_end = arrival(GAUGES[-1], WAVE, DEPTH) + 10 * WAVE.period
+    parameters = {"H": WAVE.height, "T": WAVE.period}  # the target wave [m], [s]
+
+    def wave(self):
+        return regular(self.param("H"), self.param("T"))
+
+    @property
+    def t_end(self):
+        w = self.wave()
+        return arrival(GAUGES[-1], w, DEPTH) + (PERIODS + 0.5) * w.period
+
+    @property
+    def paper_t_end(self):
+        w = self.wave()
+        return arrival(GAUGES[-1], w, DEPTH) + 10 * w.period
+
     assumptions = {"depth_m": DEPTH, "flume_length_m": LENGTH, "zone_m": ZONE,
                    "wavelength_m": wavelength(WAVE, DEPTH),
                    "reference": "linear theory (the experiment of Mahmoudi 2014 is not public)",
                    "window": "from the arrival of the built-up wave train to the end"}
 
     def scene(self, dx, variant, paper):
-        s = flume(dx, DEPTH, LENGTH, WAVE, self.name, absorbing=True, zone=ZONE)
+        s = flume(dx, DEPTH, LENGTH, self.wave(), self.name, absorbing=True, zone=ZONE)
         for x in GAUGES:
             s.gauge(x)
         return s
@@ -35,13 +48,15 @@ class WaveFlume(Case):
     def metrics(self, result, variant):
         out = {}
         for i, x in enumerate(GAUGES, 1):
-            st = gauge_stats(result, x, WAVE, DEPTH, t0=arrival(x, WAVE, DEPTH))
+            w = self.wave()
+            st = gauge_stats(result, x, w, DEPTH, t0=arrival(x, w, DEPTH))
             out.update({f"gauge{i}_{k}": v for k, v in st.items()})
         return out
 
     def plot(self, results, path):
-        plot_gauges(results, GAUGES, WAVE, DEPTH, path,
-                    f"wave flume: H = {WAVE.height} m, T = {WAVE.period} s")
+        w = self.wave()
+        plot_gauges(results, GAUGES, w, DEPTH, path,
+                    f"wave flume: H = {w.height:g} m, T = {w.period:g} s")
 
 
 CASE = WaveFlume()

@@ -25,6 +25,7 @@ from ._lib import (SphError, SphInvalidError, SphIOError, SphMemoryError,  # noq
 from .runner import MachWarning, RunInterrupted, RunResult, Runner  # noqa: F401
 from .scene import Scene  # noqa: F401
 from .sim import Simulation, set_threads  # noqa: F401
+from .sweep import sweep  # noqa: F401
 from .signals import IrregularWave, PaddleSeries, SolitaryWave, SurfaceSeries  # noqa: F401
 from .wavemaker import RegularWave, SteepWaveWarning  # noqa: F401
 

@@ -32,6 +32,33 @@ class Case:
     gauge_every = 0.02
     assumptions = {}
     source = None  # the script's path, for a case not in cases/
+    #: Parameters a run or a sweep may set (name: default), read by scene()
+    #: through self.param(name); physics options (Scene.physics) can be set too.
+    parameters = {}
+
+    def param(self, name):
+        return getattr(self, "_params", {}).get(name, self.parameters[name])
+
+    def configure(self, **values):
+        """A copy of the case with parameters or physics options set; a name
+        that is neither is refused, naming the ones there are."""
+        import copy
+        from .scene import DEFAULT_PHYSICS
+        unknown = [k for k in values if k not in self.parameters and k not in DEFAULT_PHYSICS]
+        if unknown:
+            raise ValueError(f"{self.name} has no parameter {unknown[0]!r}; parameters: "
+                             f"{', '.join(self.parameters) or 'none'}; physics options: "
+                             f"{', '.join(DEFAULT_PHYSICS)}")
+        out = copy.copy(self)
+        out._params = dict(getattr(self, "_params", {}))
+        out._physics = dict(getattr(self, "_physics", {}))
+        for k, v in values.items():
+            (out._params if k in self.parameters else out._physics)[k] = v
+        return out
+
+    def settings(self):
+        """The parameters and physics options set on this copy."""
+        return dict(getattr(self, "_params", {}), **getattr(self, "_physics", {}))
 
     def scene(self, dx, variant, paper):
         raise TypeError(f"case {self.name} must define scene()")
@@ -50,6 +77,8 @@ class Case:
     def build(self, dx, variant, paper, dt=None):
         """dt: a fixed step [s] instead of the CFL step (the paper's is 5e-5)."""
         scene = self.scene(dx, variant, paper)
+        if getattr(self, "_physics", None):
+            scene.physics(**self._physics)
         if dt is not None:
             scene.physics(dt=dt)
         return scene.build()
@@ -134,11 +163,12 @@ class Case:
     def _meta(self, v, dx, paper, dt):
         """What a checkpoint must hold to rebuild the case's scene on resume."""
         return {"case": self.name, "source": self.source, "variant": v, "dx": dx,
-                "paper": paper, "dt": dt}
+                "paper": paper, "dt": dt, "settings": self.settings()}
 
     def _info(self, dx, t_end, paper):
         return {"case": self.name, "description": self.description, "dx_m": dx,
-                "t_end_s": t_end, "paper_resolution": paper, "assumptions": self.assumptions}
+                "t_end_s": t_end, "paper_resolution": paper, "assumptions": self.assumptions,
+                "settings": self.settings()}
 
     def _finish_variant(self, result, v, dx, t_end, paper):
         label = f"{self.name}{'/' + v if v else ''}"
@@ -258,9 +288,30 @@ def case_arguments(parser):
     parser.add_argument("--quiet", action="store_true", help="no progress output")
     parser.add_argument("--max-wall", type=_positive_float("--max-wall"), metavar="SECONDS",
                         help="stop after this wall time with a checkpoint to resume from")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help="a case parameter or physics option (repeatable)")
     parser.add_argument("--checkpoint-every", type=_positive_float("--checkpoint-every"),
                         metavar="SECONDS", help="also write the checkpoint every SECONDS of "
                         "simulated time, so that a killed run loses at most that much")
+
+
+def parse_settings(items):
+    """NAME=VALUE strings as a dict, numbers where they parse as numbers
+    (true/false as booleans)."""
+    out = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise ValueError(f"--set {item!r} must be NAME=VALUE")
+        low = text.strip().lower()
+        if low in ("true", "false"):
+            out[name] = low == "true"
+            continue
+        try:
+            out[name] = float(text)
+        except ValueError:
+            out[name] = text
+    return out
 
 
 def _positive_float(option):

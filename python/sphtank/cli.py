@@ -6,6 +6,8 @@
     sphtank run --resume DIR [--t-end T] [--threads N] [--max-wall SECONDS]
                              [--checkpoint-every SECONDS]
     sphtank cases
+    sphtank sweep CASE --set NAME=VALUES [--set ...] [--out DIR] [--workers N]
+                  [--scheduler ADDRESS] [--threads N] [--dx DX] [--t-end T]
     sphtank analyse DIR
     sphtank preview CASE [--out DIR] [--dx DX] [--paper] [--variant V]
     sphtank --version
@@ -26,7 +28,7 @@ import sys
 import warnings
 
 from ._lib import SphError, version
-from .case import _positive_float, case_arguments
+from .case import _positive_float, case_arguments, parse_settings
 from .runner import RunInterrupted
 
 EXIT_CODES = {"SIGINT": 130, "SIGTERM": 143}
@@ -85,6 +87,7 @@ def _summary(case, out, results):
 def run_case_command(case, args):
     out = args.out or os.path.join("out", case.name)
     try:
+        case = case.configure(**parse_settings(args.set))
         results = case.run(out, dx=args.dx, t_end=args.t_end, threads=args.threads,
                            paper=args.paper, progress=not args.quiet,
                            variants=args.variant, output_every=args.output_every,
@@ -101,7 +104,8 @@ def run_case_command(case, args):
 
 # flags that describe the run itself: a resume continues the run as it was
 _FIXED_ON_RESUME = (("dx", "--dx"), ("paper", "--paper"), ("dt", "--dt"), ("out", "--out"),
-                    ("variant", "--variant"), ("output_every", "--output-every"))
+                    ("variant", "--variant"), ("output_every", "--output-every"),
+                    ("set", "--set"))
 
 
 def _resume(args):
@@ -118,7 +122,8 @@ def _resume(args):
             return 2
     try:
         _, meta = Runner.read_meta(args.resume)
-        case = load_case(meta.get("source") or meta["case"])
+        case = load_case(meta.get("source") or meta["case"]).configure(
+            **meta.get("settings", {}))
         result = case.resume(args.resume, t_end=args.t_end, threads=args.threads,
                              progress=not args.quiet, max_wall=args.max_wall,
                              checkpoint_every=args.checkpoint_every)
@@ -129,6 +134,41 @@ def _resume(args):
         return 2
     print(f"{case.name}: resumed to t = {result.sim.time:.4f} s in {args.resume}")
     return 0
+
+
+def _sweep(args):
+    from .sweep import parse_values, sweep
+    try:
+        grid = {}
+        for item in args.set:
+            name, sep, values = item.partition("=")
+            if not sep or not name:
+                raise ValueError(f"--set {item!r} must be NAME=VALUES")
+            grid[name] = parse_values(values)
+        if not grid:
+            raise ValueError("a sweep needs at least one --set NAME=VALUES")
+        if args.threads < 1 or (args.workers is not None and args.workers < 1):
+            raise ValueError("--threads and --workers must be >= 1")
+        options = {"--dx": args.dx, "--t-end": args.t_end,
+                   "--checkpoint-every": args.checkpoint_every}
+        options = {k: v for k, v in options.items() if v is not None}
+        if args.paper:
+            options["--paper"] = True
+        client = None
+        if args.scheduler:
+            from distributed import Client
+            client = Client(args.scheduler, timeout=30)
+        name = os.path.splitext(os.path.basename(args.case))[0]
+        out = args.out or os.path.join("out", f"sweep_{name}")
+        rows = sweep(args.case, grid, out, client=client, workers=args.workers,
+                           threads=args.threads, options=options)
+    except (ValueError, OSError, SphError, ImportError) as e:
+        print(f"sphtank: error: {e}", file=sys.stderr)
+        return 2
+    failed = [r for r in rows if r["status"].startswith("failed")]
+    print(f"{args.case}: {len(rows)} points, {len(failed)} failed: "
+          f"{os.path.join(out, 'sweep.csv')}")
+    return 1 if failed else 0
 
 
 def _analyse(args):
@@ -199,6 +239,19 @@ def _main(argv=None):
     run.add_argument("--resume", metavar="DIR", help="continue the run checkpointed in DIR")
     case_arguments(run)
     sub.add_parser("cases", help="list the cases")
+    sw = sub.add_parser("sweep", help="run a case over a grid of parameters on dask workers")
+    sw.add_argument("case", help="case name or script path")
+    sw.add_argument("--set", action="append", default=[], metavar="NAME=VALUES",
+                    help="a parameter and its values: a,b,c or start:stop:count (repeatable)")
+    sw.add_argument("--out", help="output folder (default out/sweep_CASE)")
+    sw.add_argument("--workers", type=int, help="local dask workers (default: cores / threads)")
+    sw.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler")
+    sw.add_argument("--threads", type=int, default=1, help="OpenMP threads per point")
+    sw.add_argument("--dx", type=_positive_dx, help="particle spacing [m] of every point")
+    sw.add_argument("--t-end", type=_positive_float("--t-end"), help="simulated time [s]")
+    sw.add_argument("--paper", action="store_true", help="the paper's resolution")
+    sw.add_argument("--checkpoint-every", type=_positive_float("--checkpoint-every"),
+                    metavar="SECONDS", help="checkpoint interval of every point")
     ana = sub.add_parser("analyse", help="recompute a finished run's metrics and plot "
                          "from its gauges.csv")
     ana.add_argument("dir", help="a run's folder, or a case folder with variant folders")
@@ -221,6 +274,8 @@ def _main(argv=None):
         return _preview(args)
     if args.command == "analyse":
         return _analyse(args)
+    if args.command == "sweep":
+        return _sweep(args)
     if args.command == "run":
         if args.resume:
             return _resume(args)
