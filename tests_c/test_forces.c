@@ -105,3 +105,68 @@ Test(forces, pressure_pushes_pair_apart_and_gravity_acts)
     cr_assert(r.drhodt[0] == 0.0, "no relative velocity, no density change");
     sph_sim_free(sim);
 }
+
+/* The SPS stress (Eq. 10-11) must act as an eddy viscosity: on a shear flow
+ * u = U sin(k z) its divergence is d/dz[(Cs dx)^2 |u'| u'] = 2 (Cs dx)^2
+ * |u'| u'', which opposes u where u' and u'' are both non-zero (at
+ * kz = pi/4 it is negative, at kz = 5 pi/4 positive). The difference of the
+ * rates with and without SPS isolates it: both see the same pressures. */
+static double sps_effect(int sps, double zq, double *u_at)
+{
+    const double dx = 0.01, U = 0.5, k = 2.0 * PI / 0.2;
+    sph_config cfg = sph_config_default();
+    test_buf b = {0};
+    sph_sim *sim;
+    sph_rates r;
+    sph_particles v;
+    double *u, sum = 0.0;
+    size_t i, n = 0;
+    cfg.dx = dx;
+    cfg.sps = sps;
+    cfg.nu = 0.0;
+    cfg.xmin = cfg.zmin = -0.1;
+    cfg.xmax = 0.5;
+    cfg.zmax = 0.5;
+    buf_fluid(&b, 0.0, 0.0, 0.4, 0.4, dx);
+    u = malloc(b.n * sizeof *u);
+    for (i = 0; i < b.n; ++i)
+        u[i] = U * sin(k * b.z[i]);
+    cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_particles(sim, b.n, b.x, b.z, u, NULL, NULL, NULL, b.kind, NULL) ==
+              SPH_OK);
+    free(u);
+    buf_free(&b);
+    /* SPS stresses lag one evaluation: the second uses the first's */
+    cr_assert(sph_forces_compute(sim) == SPH_OK && sph_forces_compute(sim) == SPH_OK);
+    sph_forces_rates(sim, &r);
+    sph_sim_particles(sim, &v);
+    for (i = 0; i < r.n; ++i)  /* the interior, a band at height zq */
+        if (fabs(v.z[i] - zq) < 0.6 * dx && v.x[i] > 0.1 && v.x[i] < 0.3) {
+            sum += r.dudt[i];
+            *u_at = v.u[i];
+            ++n;
+        }
+    sph_sim_free(sim);
+    cr_assert(n > 0);
+    return sum / (double)n;
+}
+
+Test(forces, sps_stress_dissipates_a_shear_flow)
+{
+    /* kz = pi/4 and 5 pi/4 on the lattice: z = 0.025 + 0.2 m and 0.125 + 0.2 m */
+    const double zs[2] = {0.225, 0.325};
+    int k;
+    for (k = 0; k < 2; ++k) {
+        double u_at = 0.0;
+        const double with = sps_effect(1, zs[k], &u_at), without = sps_effect(0, zs[k], &u_at);
+        const double d = with - without;
+        cr_assert(d * u_at < 0.0, "z %g: SPS adds %g to du/dt where u = %g (must oppose it)",
+                  zs[k], d, u_at);
+        /* and its size: 2 (Cs dx)^2 |u'| u'' = 0.0112 m/s^2 at these heights;
+         * the kernel (radius a fifth of the wavelength) smooths each of the
+         * two derivatives of the sine by about 15%: between 0.5 and 1.05 of
+         * it (measured 0.72) */
+        cr_assert(fabs(d) / 0.0112 > 0.5 && fabs(d) / 0.0112 < 1.05,
+                  "z %g: |SPS term| %g vs 0.0112", zs[k], fabs(d));
+    }
+}
