@@ -8,7 +8,7 @@ double sph_eos_pressure(double rho, double rho0, double b)
     const double r = rho / rho0;
     const double r2 = r * r;
     const double r4 = r2 * r2;
-    return b * (r4 * r2 * r - 1.0);
+    return b * (r4 * r2 * r - 1.0); /* Eq. 7 */
 }
 
 double sph_eos_density(double p, double rho0, double b)

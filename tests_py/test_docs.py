@@ -1,0 +1,77 @@
+"""The documentation stays true to the code: every file:line it cites exists
+and says what it is cited for, every command-line flag and public function is
+in the user guide, README stays short, and nothing cites a file outside the
+repository."""
+import argparse
+import glob
+import inspect
+import os
+import re
+
+import pytest
+
+import sphtank as st
+from sphtank import analysis, waves
+from sphtank.case import case_arguments
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOCS = sorted(glob.glob(os.path.join(ROOT, "docs", "*.md"))) + [os.path.join(ROOT, "README.md")]
+
+
+def text(path):
+    with open(path) as fh:
+        return fh.read()
+
+
+def test_readme_is_short():
+    assert len(text(os.path.join(ROOT, "README.md")).splitlines()) <= 200
+
+
+@pytest.mark.parametrize("path", DOCS, ids=os.path.basename)
+def test_cited_lines_exist(path):
+    for ref, line in re.findall(r"`?((?:libsph|python|include|tests_c|cases|bench)/[\w/.]+):(\d+)",
+                                text(path)):
+        lines = text(os.path.join(ROOT, ref)).splitlines()
+        assert 1 <= int(line) <= len(lines) and lines[int(line) - 1].strip(), f"{ref}:{line}"
+
+
+def test_model_equation_lines_cite_their_equation():
+    # a line cited for "Eq. N" in a row whose code comments cite equations
+    # must carry that citation, so that a moved line is caught
+    for row in text(os.path.join(ROOT, "docs", "model.md")).splitlines():
+        m = re.match(r"\| Eq\. (\d+) \|", row)
+        if not m:
+            continue
+        for ref, line in re.findall(r"`(libsph/forces_pass\.inc|libsph/eos\.c):(\d+)`", row):
+            src = text(os.path.join(ROOT, ref)).splitlines()[int(line) - 1]
+            assert f"Eq. {m.group(1)}" in src, f"{ref}:{line} does not cite Eq. {m.group(1)}"
+
+
+@pytest.mark.parametrize("path", DOCS, ids=os.path.basename)
+def test_nothing_cites_outside_the_repository(path):
+    t = text(path)
+    assert "../shared" not in t and "DESIGN.md" not in t
+    assert not re.search(r"\bissue ?#?\d+|the issue'?s?\b", t, re.I), "cites an issue"
+
+
+def test_every_flag_is_in_the_guide():
+    guide = text(os.path.join(ROOT, "docs", "guide.md"))
+    p = argparse.ArgumentParser()
+    case_arguments(p)
+    flags = [s for a in p._actions for s in a.option_strings
+             if s.startswith("--") and s != "--help"]
+    flags += ["--resume", "--version"]
+    missing = [f for f in flags if f"`{f}" not in guide]
+    assert not missing, missing
+
+
+def test_every_public_function_is_in_the_guide():
+    guide = text(os.path.join(ROOT, "docs", "guide.md"))
+    names = []
+    for mod in (analysis, waves):
+        names += [n for n, f in inspect.getmembers(mod, inspect.isfunction)
+                  if not n.startswith("_") and f.__module__ == mod.__name__]
+    names += [n for n, f in inspect.getmembers(st.Scene, inspect.isfunction)
+              if not n.startswith("_")]
+    missing = [n for n in names if f"{n}(" not in guide and f"`{n}`" not in guide]
+    assert not missing, missing
