@@ -296,26 +296,57 @@ static sph_status write_file(const sph_sim *s, const char *path, const char *met
         return sph_fail(NULL, SPH_EINVAL, "output path of %zu characters is too long",
                         strlen(path));
     sprintf(tmp, "%s.tmp", path);
-    quiet_on(&q);
-    f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (f < 0) {
+    {
+        /* the file is built in memory (HDF5's core driver, no backing store)
+         * and written out here: a full disk is then an fwrite error of ours,
+         * and HDF5 is never left holding a file it cannot close (it crashed
+         * at exit that way) */
+        FILE *fh = fopen(tmp, "wb");
+        hid_t fapl;
+        void *image = NULL;
+        ssize_t size = -1;
+        if (!fh)
+            return sph_fail(NULL, SPH_EIO, "cannot create %s (directory missing or not "
+                            "writable)", tmp);
+        quiet_on(&q);
+        fapl = H5Pcreate(H5P_FILE_ACCESS);
+        f = fapl < 0 || H5Pset_fapl_core(fapl, 1 << 20, 0) < 0
+                ? -1
+                : H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+        if (fapl >= 0)
+            H5Pclose(fapl);
+        ok = f >= 0;
+        ok = ok && attr_string(f, "format", checkpoint ? FORMAT_CHECKPOINT : FORMAT_SNAPSHOT) &&
+             attr_string(f, "version", version) &&
+             attr_write(f, "time", H5T_NATIVE_DOUBLE, &s->t) &&
+             attr_write(f, "step", H5T_NATIVE_LONG, &s->step) && write_config(f, &s->cfg) &&
+             dset_write(f, "meta", H5T_NATIVE_CHAR, meta ? strlen(meta) : 0, 1,
+                        meta ? meta : "") &&
+             write_particles(f, s) && (!checkpoint || write_run_state(f, s));
+        if (ok && H5Fflush(f, H5F_SCOPE_LOCAL) >= 0)
+            size = H5Fget_file_image(f, NULL, 0);
+        if (size > 0 && (image = malloc((size_t)size)) != NULL &&
+            H5Fget_file_image(f, image, (size_t)size) != size) {
+            free(image);
+            image = NULL;
+        }
+        if (f >= 0 && H5Fclose(f) < 0)
+            ok = 0;
         quiet_off(&q);
-        return sph_fail(NULL, SPH_EIO, "cannot create %s (directory missing or not writable)",
-                        tmp);
-    }
-    ok = attr_string(f, "format", checkpoint ? FORMAT_CHECKPOINT : FORMAT_SNAPSHOT) &&
-         attr_string(f, "version", version) &&
-         attr_write(f, "time", H5T_NATIVE_DOUBLE, &s->t) &&
-         attr_write(f, "step", H5T_NATIVE_LONG, &s->step) && write_config(f, &s->cfg) &&
-         dset_write(f, "meta", H5T_NATIVE_CHAR, meta ? strlen(meta) : 0, 1,
-                    meta ? meta : "") &&
-         write_particles(f, s) && (!checkpoint || write_run_state(f, s));
-    if (H5Fclose(f) < 0)
-        ok = 0;
-    quiet_off(&q);
-    if (!ok) {
-        remove(tmp);
-        return sph_fail(NULL, SPH_EIO, "writing %s failed (disk full?)", tmp);
+        if (!ok || !image) {
+            free(image);
+            fclose(fh);
+            remove(tmp);
+            return sph_fail(NULL, SPH_EIO, "building %s failed (out of memory?)", tmp);
+        }
+        ok = fwrite(image, 1, (size_t)size, fh) == (size_t)size;
+        free(image);
+        ok = (fflush(fh) == 0) && ok;
+        ok = (fclose(fh) == 0) && ok;
+        if (!ok) {
+            remove(tmp);
+            return sph_fail(NULL, SPH_EIO, "writing %s failed (disk full?)", tmp);
+        }
     }
     if (rename(tmp, path) != 0) {
         remove(tmp);

@@ -149,3 +149,31 @@ def test_a_disk_that_fills_during_the_run_leaves_no_truncated_file(tiny_disk, mo
         r.SetFileName(os.path.join(tiny_disk, ds.get("file")))
         r.Update()
         assert r.GetOutput().GetNumberOfPoints() > 0
+
+
+def test_a_full_disk_fails_cleanly_and_keeps_the_last_checkpoint(tmp_path):
+    # writes that meet ENOSPC: the temporary file is a link to /dev/full
+    if not os.path.exists("/dev/full"):
+        pytest.skip("no /dev/full")
+    code = f"""
+import os, numpy as np, sphtank as st
+sim = st.Simulation({{"xmin": -1, "xmax": 2, "zmin": -1, "zmax": 2}})
+sim.add_particles(np.linspace(0, 1, 2000), np.full(2000, 0.5), np.zeros(2000, dtype=np.int32))
+path = os.path.join({str(tmp_path)!r}, "c.h5")
+sim.write_checkpoint(path, "first")
+os.symlink("/dev/full", path + ".tmp")
+try:
+    sim.write_checkpoint(path, "second")
+except st.SphIOError as e:
+    print("refused:", e)
+print(st.Simulation.from_checkpoint(path)[1])
+"""
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=120)
+    # no crash at exit (HDF5 used to be left holding the unclosable file)
+    assert r.returncode == 0, r.stderr
+    assert "refused:" in r.stdout and "disk full" in r.stdout
+    assert r.stdout.strip().endswith("first")  # the last good checkpoint is intact
+    assert not os.path.lexists(os.path.join(tmp_path, "c.h5.tmp"))

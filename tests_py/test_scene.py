@@ -106,3 +106,12 @@ def test_bad_gauges_probes_and_zones_are_refused(edit, message):
     with pytest.raises(ValueError, match=message):
         edit(s)
         s.build()
+
+
+def test_a_huge_stroke_is_refused_before_any_memory(recwarn):
+    s = st.Scene(dx=0.05, depth=0.3)
+    s.tank(length=2.0, height=0.5)
+    s.piston(wave=st.RegularWave(100.0, 1e4))  # a stroke of kilometres
+    s.fill()
+    with pytest.raises(ValueError, match="needs a bed of"):
+        s.build()

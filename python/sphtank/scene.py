@@ -345,6 +345,12 @@ class Scene:
         x0, x1, top = tank["x0"], tank["x1"], self.bed + tank["height"]
         behind = max([dx] + [4.0 * p.stroke + 0.1 * self.depth for p in self.paddles
                              if abs(p.x - x0) < 1e-9])
+        # the bed behind a piston grows with its stroke: checked before it is made
+        n_bed = (x1 - x0 + behind) / dx * self.wall_layers
+        if n_bed > MAX_PARTICLES:
+            raise ValueError(f"the paddle's stroke ({behind / 4:.3g} m) needs a bed of "
+                             f"{n_bed:.3g} particles behind the paddle at dx {dx:g} m; the "
+                             f"limit is {MAX_PARTICLES} (is the wave right?)")
         # bed ends on lattice lines so that its first layer continues the lattice
         left = x0 - dx * math.ceil((behind + self.wall_layers * dx) / dx)
         right = x1 + 2.0 * dx
