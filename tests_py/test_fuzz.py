@@ -124,3 +124,52 @@ def test_wave_theory_against_hostile_values(fn, args):
             err = expect_documented(lambda: result.append(fn(*bad_args)))
             if err is None:  # accepted: then the answer must be a number
                 assert np.all(np.isfinite(result[0])), (fn.__name__, j, bad)
+
+
+# --- property-based fuzzing (Hypothesis) --------------------------------------
+# `make test` runs a brief profile; `make test-all` sets HYPOTHESIS_PROFILE=long.
+hyp = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as hs  # noqa: E402
+
+settings.register_profile("brief", max_examples=60, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("long", max_examples=2000, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile(__import__("os").environ.get("HYPOTHESIS_PROFILE", "brief"))
+
+ANY_NUMBER = hs.one_of(hs.floats(allow_nan=True, allow_infinity=True),
+                       hs.integers(min_value=-2 ** 70, max_value=2 ** 70),
+                       hs.sampled_from(["abc", "", None, True, [1.0]]))
+SLOTS = slots()
+
+
+@given(hs.dictionaries(hs.sampled_from(SLOTS), ANY_NUMBER, min_size=1, max_size=4))
+def test_any_scene_gives_a_documented_error_or_a_build(replace):
+    expect_documented(lambda: replay(replace))
+
+
+@given(hs.lists(hs.sampled_from(["--dx", "--t-end", "--threads", "--dt", "--output-every",
+                                 "--max-wall", "--checkpoint-every", "--set", "--variant"]),
+                min_size=1, max_size=3, unique=True),
+       hs.lists(hs.one_of(hs.floats(allow_nan=True, allow_infinity=True).map(repr),
+                          hs.text(max_size=8),
+                          hs.integers(min_value=-2 ** 40, max_value=2 ** 40).map(str)),
+                min_size=3, max_size=3))
+def test_any_command_line_exits_with_a_status(tmp_path_factory, flags, values):
+    import io
+    import contextlib
+    from sphtank import cli
+    out = str(tmp_path_factory.mktemp("cli"))
+    argv = ["run", "still_water", "--out", out, "--quiet", "--t-end", "0.002"]
+    for f, v in zip(flags, values):
+        argv += [f, v]
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        try:
+            code = cli.main(argv)
+        except SystemExit as e:  # argparse's own exits
+            code = e.code
+    # a status and at most a warning line or two: never a traceback
+    assert code in (0, 1, 2, 3), (argv, code, err.getvalue())
+    assert "Traceback" not in err.getvalue(), (argv, err.getvalue())
