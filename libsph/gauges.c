@@ -4,16 +4,11 @@
 
 #include "internal.h"
 
-/* Sum of V_b W and of V_b W times p, u, w over the fluid near (x, z). */
-typedef struct moments {
-    double vw, p, u, w;
-} moments;
-
-static moments gather(const sph_sim *s, double x, double z, int want_fields)
+sph_moments sph_gauge_gather(const sph_sim *s, double x, double z, int want_fields)
 {
     const double h = s->h, r2max = 4.0 * h * h;
     const int kernel = s->cfg.kernel;
-    moments m = {0.0, 0.0, 0.0, 0.0};
+    sph_moments m = {0.0, 0.0, 0.0, 0.0, 0.0};
     long cx, cz, dz;
     sph_neighbors_cell_of(s->nb, x, z, &cx, &cz);
     for (dz = -1; dz <= 1; ++dz) {
@@ -31,6 +26,7 @@ static moments gather(const sph_sim *s, double x, double z, int want_fields)
                 m.p += vw * s->p[j];
                 m.u += vw * s->u[j];
                 m.w += vw * s->w[j];
+                m.z += vw * s->z[j];
             }
         }
     }
@@ -49,7 +45,7 @@ double sph_gauge_fluid_fraction(sph_sim *s, double x, double z)
         return NAN;
     if (ready(s))
         return NAN;
-    return gather(s, x, z, 0).vw;
+    return sph_gauge_gather(s, x, z, 0).vw;
 }
 
 /* Highest fluid particle within 2h of the vertical line at x. */
@@ -106,7 +102,7 @@ sph_status sph_gauge_eta(sph_sim *s, double x, double threshold, double *z_surfa
     flo = 0.0;
     while (zlo > s->cfg.zmin) {
         zlo = zhi - step;
-        flo = gather(s, x, zlo, 0).vw;
+        flo = sph_gauge_gather(s, x, zlo, 0).vw;
         if (flo >= threshold)
             break;
         zhi = zlo;
@@ -117,7 +113,7 @@ sph_status sph_gauge_eta(sph_sim *s, double x, double threshold, double *z_surfa
                         x, threshold);
     for (k = 0; k < 40 && zhi - zlo > 1e-6 * h; ++k) {
         const double zm = 0.5 * (zlo + zhi);
-        if (gather(s, x, zm, 0).vw >= threshold)
+        if (sph_gauge_gather(s, x, zm, 0).vw >= threshold)
             zlo = zm;
         else
             zhi = zm;
@@ -131,12 +127,12 @@ sph_status sph_gauge_probe(sph_sim *s, double x, double z, double *p, double *u,
 {
     if (!s)
         return sph_fail(NULL, SPH_EINVAL, "sph_gauge_probe: sim must not be NULL");
-    moments m;
+    sph_moments m;
     if (!(isfinite(x) && isfinite(z)))
         return sph_fail(NULL, SPH_EINVAL, "probe position (%g, %g) is not finite", x, z);
     if (ready(s))
         return sph_fail(NULL, SPH_ESTATE, "%s", sph_last_error());
-    m = gather(s, x, z, 1);
+    m = sph_gauge_gather(s, x, z, 1);
     if (m.vw < 0.1)
         return sph_fail(NULL, SPH_ENOFLUID,
                         "probe at (%g, %g): fluid fraction %.3g is below 0.1 (dry point)", x,

@@ -189,6 +189,14 @@ void sph_damping_run(sph_sim *sim, double dt);
  * (measures.c); needs the positions at the step's start (x0, z0). */
 void sph_measure_sections_step(sph_sim *sim);
 
+/* Sums of V_b W and of V_b W times p, u, w, z over the fluid within 2h of
+ * (x, z) (the last five only with want_fields), from the cell list of the
+ * last step (gauges.c). */
+typedef struct sph_moments {
+    double vw, p, u, w, z;
+} sph_moments;
+sph_moments sph_gauge_gather(const sph_sim *sim, double x, double z, int want_fields);
+
 /* Ensures the neighbour lists are valid for the current positions. */
 sph_status sph_sim_refresh(sph_sim *sim);
 

@@ -165,34 +165,17 @@ sph_status sph_measure_force(sph_sim *s, int32_t handle, double xm, double zm, d
 
 sph_status sph_measure_wall_pressure(sph_sim *s, double x, double z, double *p)
 {
-    double vw = 0.0, pw = 0.0, zw = 0.0, r2max;
-    long cx, cz, dz;
+    sph_moments m;
     if (!s || !p)
         return sph_fail(NULL, SPH_EINVAL, "sph_measure_wall_pressure: sim, p must not be NULL");
-    r2max = 4.0 * s->h * s->h;
     if (!(isfinite(x) && isfinite(z)))
         return sph_fail(NULL, SPH_EINVAL, "pressure sensor (%g, %g) is not finite", x, z);
     if (s->need_rebuild && s->n && sph_sim_rebuild(s))
         return sph_fail(NULL, SPH_ESTATE, "%s", sph_last_error());
-    sph_neighbors_cell_of(s->nb, x, z, &cx, &cz);
-    for (dz = -1; dz <= 1; ++dz) {
-        size_t j, b, e;
-        sph_neighbors_row_range(s->nb, cz + dz, cx - 1, cx + 1, &b, &e);
-        for (j = b; j < e && j < s->n_active; ++j) {
-            const double ddx = x - s->x[j], ddz = z - s->z[j];
-            const double r2 = ddx * ddx + ddz * ddz;
-            double w;
-            if (s->kind[j] != SPH_FLUID || r2 >= r2max)
-                continue;
-            w = s->mass[j] / s->rho[j] * sph_kernel_w(s->cfg.kernel, sqrt(r2), s->h);
-            vw += w;
-            pw += w * s->p[j];
-            zw += w * s->z[j];
-        }
-    }
-    if (vw < 0.05)
+    m = sph_gauge_gather(s, x, z, 1);
+    if (m.vw < 0.05)
         return sph_fail(NULL, SPH_ENOFLUID,
-                        "pressure sensor at (%g, %g): fluid fraction %.3g (dry)", x, z, vw);
-    *p = pw / vw + s->cfg.rho0 * s->cfg.g * (zw / vw - z);
+                        "pressure sensor at (%g, %g): fluid fraction %.3g (dry)", x, z, m.vw);
+    *p = m.p / m.vw + s->cfg.rho0 * s->cfg.g * (m.z / m.vw - z);
     return SPH_OK;
 }

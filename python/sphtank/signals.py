@@ -36,7 +36,18 @@ def _ramp(t, duration):
 
 
 class _Components:
-    """A sum of linear components a_i cos(w_i t + phi_i) at the paddle face."""
+    """A sum of linear components a_i cos(w_i t + phi_i) at the paddle face,
+    at frequencies spaced df apart, peak period tp."""
+
+    @property
+    def period(self):
+        return self.tp
+
+    def peak_period(self):
+        return self.tp
+
+    def repeat_period(self):
+        return 1.0 / self.df
 
     def setup(self, depth, g):
         self.depth, self.g = float(depth), float(g)
@@ -111,16 +122,6 @@ class IrregularWave(_Components):
         self.amp = np.sqrt(2.0 * s * self.df)
         self.omega = 2.0 * math.pi * f
         self.phase = np.random.default_rng(self.seed).uniform(0.0, 2.0 * math.pi, self.n)
-
-    @property
-    def period(self):
-        return self.tp
-
-    def peak_period(self):
-        return self.tp
-
-    def repeat_period(self):
-        return 1.0 / self.df
 
     def _shape(self, f):
         fp = 1.0 / self.tp
@@ -319,16 +320,6 @@ class SurfaceSeries(_Components):
         self.omega = 2.0 * math.pi * self.f
         self.df = 1.0 / (n * dt[0])
         self.tp = 1.0 / self.f[np.argmax(self.amp)]
-
-    @property
-    def period(self):
-        return self.tp
-
-    def peak_period(self):
-        return self.tp
-
-    def repeat_period(self):
-        return 1.0 / self.df
 
     def describe(self):
         return {"type": "surface_series", "components": int(self.f.size),
