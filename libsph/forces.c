@@ -2,6 +2,7 @@
  * feature combination (forces_instances.inc) and picks one per pass;
  * equation of state, extrapolated walls and the time-step limit. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "internal.h"
 
@@ -59,10 +60,14 @@ static const pass_fn passes_avx2[32] = PASS_TABLE(1);
 #define SPH_HAVE_AVX2 0
 #endif
 
+/* SPH_SCALAR=1 in the environment forces the portable loop (the tests
+ * compare the two). */
 static const pass_fn *pass_table(void)
 {
 #if SPH_HAVE_AVX2
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    const char *scalar = getenv("SPH_SCALAR");
+    if (!(scalar && *scalar == '1') && __builtin_cpu_supports("avx2") &&
+        __builtin_cpu_supports("fma"))
         return passes_avx2;
 #endif
     return passes;

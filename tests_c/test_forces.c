@@ -5,6 +5,9 @@
 
 #include "helpers.h"
 
+/* XSPH and density diffusion for the patches that follow (0: off). */
+static int patch_xsph, patch_ddt;
+
 /* Fluid-only patch with random velocities and densities. */
 static sph_sim *random_patch(int kernel, int visc, int sps)
 {
@@ -20,6 +23,8 @@ static sph_sim *random_patch(int kernel, int visc, int sps)
     cfg.alpha = 0.3;
     cfg.nu = 1e-3;
     cfg.sps = sps;
+    cfg.xsph = patch_xsph;
+    cfg.delta = patch_ddt ? 0.1 : 0.0;
     cfg.xmin = -0.1;
     cfg.xmax = 0.4;
     cfg.zmin = -0.1;
@@ -169,4 +174,45 @@ Test(forces, sps_stress_dissipates_a_shear_flow)
         cr_assert(fabs(d) / 0.0112 > 0.5 && fabs(d) / 0.0112 < 1.05,
                   "z %g: |SPS term| %g vs 0.0112", zs[k], fabs(d));
     }
+}
+
+/* The AVX2 loop and the portable one (SPH_SCALAR=1) compute the same rates,
+ * up to single-precision rounding of differently ordered sums. */
+Test(forces, avx2_and_portable_loops_agree)
+{
+    int kernel, visc, sps, extra;
+    for (extra = 0; extra < 4; ++extra)  /* XSPH and density diffusion on and off */
+    for (kernel = 0; kernel < 2; ++kernel)
+        for (visc = 0; visc < 2; ++visc)
+            for (sps = 0; sps < 2; ++sps) {
+                sph_sim *a, *b;
+                patch_xsph = extra & 1;
+                patch_ddt = extra >> 1;
+                a = random_patch(kernel, visc, sps);
+                b = random_patch(kernel, visc, sps);
+                sph_rates ra, rb;
+                double scale = 0.0, diff = 0.0, dscale = 0.0, ddiff = 0.0;
+                size_t i;
+                cr_assert(sph_forces_compute(a) == SPH_OK && sph_forces_compute(a) == SPH_OK);
+                setenv("SPH_SCALAR", "1", 1);
+                cr_assert(sph_forces_compute(b) == SPH_OK && sph_forces_compute(b) == SPH_OK);
+                unsetenv("SPH_SCALAR");
+                sph_forces_rates(a, &ra);
+                sph_forces_rates(b, &rb);
+                for (i = 0; i < ra.n; ++i) {
+                    scale = fmax(scale, fabs(ra.dudt[i]) + fabs(ra.dwdt[i]));
+                    diff = fmax(diff, fabs(ra.dudt[i] - rb.dudt[i]) + fabs(ra.dwdt[i] - rb.dwdt[i]));
+                    dscale = fmax(dscale, fabs(ra.drhodt[i]));
+                    ddiff = fmax(ddiff, fabs(ra.drhodt[i] - rb.drhodt[i]));
+                }
+                /* sums of ~50 float terms of mixed sign, cancelling to a few
+                 * per cent of their size: 1e-4 of the largest rate */
+                cr_assert(diff < 1e-4 * scale && ddiff < 1e-4 * dscale,
+                          "kernel %d visc %d sps %d xsph %d ddt %d: accelerations differ "
+                          "by %g (of %g), density rates by %g (of %g)", kernel, visc, sps,
+                          patch_xsph, patch_ddt, diff, scale, ddiff, dscale);
+                sph_sim_free(a);
+                sph_sim_free(b);
+            }
+    patch_xsph = patch_ddt = 0;
 }
