@@ -39,6 +39,7 @@ def test_cases_lists_every_case():
     (["run", "--resume", "/tmp", "--out", "x"], "--out cannot be changed on --resume"),
     (["run", "dam_break", "--resume", "/tmp"], "takes no CASE"),
     (["run", "dam_break", "--dt", "1e-9"], "steps to reach"),
+    (["run", "dam_break", "--out", ""], "--out '' names no folder"),
     (["run", "dam_break", "--checkpoint-every", "1e-20"], "checkpoint_every 1e-20 s asks for"),
 ])
 def test_bad_values_exit_2_with_one_line(args, message):

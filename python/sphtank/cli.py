@@ -85,6 +85,9 @@ def _summary(case, out, results):
 
 
 def run_case_command(case, args):
+    if args.out is not None and not args.out.strip():
+        print("sphtank: error: --out '' names no folder", file=sys.stderr)
+        return 2
     out = args.out or os.path.join("out", case.name)
     try:
         case = case.configure(**parse_settings(args.set))
