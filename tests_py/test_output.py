@@ -177,3 +177,24 @@ print(st.Simulation.from_checkpoint(path)[1])
     assert "refused:" in r.stdout and "disk full" in r.stdout
     assert r.stdout.strip().endswith("first")  # the last good checkpoint is intact
     assert not os.path.lexists(os.path.join(tmp_path, "c.h5.tmp"))
+
+
+@pytest.mark.parametrize("name", ["gauges.csv", "run.json", "particles.pvd"])
+def test_a_full_disk_under_any_output_file_is_one_line(tmp_path, name):
+    import subprocess
+    import sys
+    if not os.path.exists("/dev/full"):
+        pytest.skip("no /dev/full")
+    d = tmp_path / "run"
+    d.mkdir()
+    os.symlink("/dev/full", d / f"{name}.tmp")  # its write meets ENOSPC
+    r = subprocess.run([sys.executable, "-m", "sphtank", "run", "still_water", "--t-end",
+                        "0.3", "--dx", "0.04", "--threads", "1", "--quiet", "--out", str(d)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2, r.stderr
+    assert f"writing {d / name} failed" in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    assert not os.path.lexists(d / f"{name}.tmp")
+    # what was written completely stays whole: the checkpoint loads
+    if (d / "checkpoint.h5").exists():
+        st.Simulation.from_checkpoint(str(d / "checkpoint.h5"))

@@ -15,9 +15,12 @@ def _replace(path, write):
     try:
         write(tmp)
         os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
+    except BaseException as e:
+        if os.path.lexists(tmp):
             os.remove(tmp)
+        if isinstance(e, OSError) and not isinstance(e, FileNotFoundError):
+            raise OSError(e.errno, f"writing {path} failed: {e.strerror or e} (the file "
+                                   "there before, if any, is kept)") from None
         raise
 
 
