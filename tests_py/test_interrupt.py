@@ -209,3 +209,21 @@ def test_resume_refuses_a_damaged_checkpoint(tmp_path):
     err = r.stderr.read()
     assert r.wait(timeout=300) == 2, err
     assert "Traceback" not in err and "--resume" in err
+
+
+def test_a_checkpoint_copied_into_another_runs_folder_is_refused(tmp_path):
+    import shutil
+    mine = _stopped_run(tmp_path, "still_water")
+    other = str(tmp_path / "other")
+    p = cli("run", "dam_break", "--out", other, "--quiet", "--threads", "1")
+    assert p.wait(timeout=300) == 0, p.stderr.read()
+    with open(os.path.join(other, "gauges.csv")) as fh:
+        before = fh.read()
+    shutil.copy(os.path.join(mine, "checkpoint.h5"), os.path.join(other, "checkpoint.h5"))
+    os.remove(os.path.join(other, "run.json"))  # as if the dam break had stopped
+    r = cli("run", "--resume", other, "--quiet")
+    err = r.stderr.read()
+    assert r.wait(timeout=300) == 2, err
+    assert "columns of another run" in err
+    with open(os.path.join(other, "gauges.csv")) as fh:
+        assert fh.read() == before

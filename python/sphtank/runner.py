@@ -220,6 +220,20 @@ class Runner:
             m.attach(sim, b, None)
         return sim
 
+    def _check_folder_is_the_runs(self):
+        """A checkpoint copied into another run's folder would overwrite that
+        run's records: the folder's gauges.csv must have this run's columns."""
+        path = os.path.join(self.out_dir, "gauges.csv")
+        try:
+            with open(path) as fh:
+                header = fh.readline().rstrip("\n").split(",")
+        except OSError:
+            return
+        if header != self._header():
+            raise ValueError(f"{path} has the columns of another run "
+                             f"({', '.join(header[:4])}, ...): the checkpoint is not this "
+                             "folder's; resume it in its own folder")
+
     def _header(self):
         b = self.built
         h = ["t [s]"] + [f"{g['name']} [m]" for g in b.gauges]
@@ -301,6 +315,7 @@ class Runner:
         else:
             self.sim, meta = resume
             _check_same_scene(meta, self.built, self.sim)
+            self._check_folder_is_the_runs()
             st = meta["runner"]
             for m, ms in zip(b.measures, st.get("measures", [])):
                 m.attach(self.sim, b, ms)
