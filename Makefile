@@ -130,9 +130,12 @@ check-asan:
 	$(MAKE) BUILD=build-asan OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" build-asan/tests_c/run_tests
 	OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-asan/tests_c/run_tests --jobs 2
 
-check-valgrind: $(TEST_BIN)
+# its own build: the whole-run tests get 40 times their time limit (valgrind
+# runs them tens of times slower)
+check-valgrind:
+	$(MAKE) BUILD=build-valgrind SAN="-DTEST_TIMEOUT_SCALE=40" build-valgrind/tests_c/run_tests
 	OMP_NUM_THREADS=1 valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
-	  --trace-children=yes --child-silent-after-fork=yes -q $(TEST_BIN) --jobs 1
+	  --trace-children=yes --child-silent-after-fork=yes -q build-valgrind/tests_c/run_tests --jobs 1
 
 # --- install ------------------------------------------------------------------
 $(BUILD)/libsph.pc: libsph.pc.in

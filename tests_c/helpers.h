@@ -10,6 +10,12 @@
 
 #define PI 3.14159265358979323846
 
+/* Whole-run tests' time limits are multiplied by this: make check-valgrind,
+ * under which they run tens of times slower, builds with a larger one. */
+#ifndef TEST_TIMEOUT_SCALE
+#define TEST_TIMEOUT_SCALE 1
+#endif
+
 /* Deterministic pseudo-random numbers in [0, 1) (64-bit LCG). */
 static inline double test_rand(unsigned long long *state)
 {

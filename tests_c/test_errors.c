@@ -102,7 +102,7 @@ Test(errors, absurd_sizes)
     sph_sim_free(sim);
 }
 
-Test(errors, nan_injection_is_excluded_not_spread, .timeout = 60)
+Test(errors, nan_injection_is_excluded_not_spread, .timeout = 60 * TEST_TIMEOUT_SCALE)
 {
     sph_config cfg = sph_config_default();
     sph_sim *sim;
@@ -322,6 +322,16 @@ Test(errors, null_arguments_are_refused)
     cr_assert_eq(sph_neighbors_total(NULL), 0);
     cr_assert(isnan(sph_neighbors_radius(NULL)) && isnan(sph_neighbors_cell_size(NULL)));
     sph_neighbors_free(NULL);
+    sph_neighbors_set_radius(NULL, 0.1);
+    sph_neighbors_grid_size(NULL, NULL, NULL);
+    sph_neighbors_cell_of(NULL, 0.0, 0.0, NULL, NULL);
+    sph_neighbors_row_range(NULL, 0, 0, 0, NULL, NULL);
+    cr_assert_eq(sph_measure_add_section(NULL, 0.5, 0.0, 1.0, 0.0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_measure_section(NULL, 0, &v), SPH_EINVAL);
+    cr_assert_eq(sph_measure_add_group(NULL, 1, &body, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_measure_force(NULL, 0, 0.0, 0.0, &v, &v, &v), SPH_EINVAL);
+    cr_assert_eq(sph_measure_wall_pressure(NULL, 0.0, 0.0, &v), SPH_EINVAL);
+    sph_io_free(NULL);
     sph_sim_free(NULL);
     /* and a real handle with NULL outputs */
     cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
@@ -329,6 +339,12 @@ Test(errors, null_arguments_are_refused)
     cr_assert_eq(sph_gauge_eta(sim, 0.1, 0.5, NULL), SPH_EINVAL);
     cr_assert_eq(sph_damping_add(sim, NULL), SPH_EINVAL);
     cr_assert_eq(sph_io_write_checkpoint(sim, NULL, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_measure_section(sim, 0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_measure_add_group(sim, 1, NULL, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_measure_force(sim, 0, 0.0, 0.0, NULL, NULL, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_measure_wall_pressure(sim, 0.0, 0.0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_step_paddles(sim, 1, NULL, NULL, NULL, 0.5, NULL, NULL, NULL),
+                 SPH_EINVAL);
     sph_sim_free(sim);
     cr_assert(sph_neighbors_create(&nb, 0, 0, 1, 1, 0.1) == SPH_OK);
     cr_assert_eq(sph_neighbors_sort(nb, 1, NULL, &z, NULL, perm, &n_in), SPH_EINVAL);

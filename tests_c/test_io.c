@@ -61,7 +61,7 @@ static void assert_same(sph_sim *a, sph_sim *b)
               SPH_OK && sa.dx == sb.dx && sa.vx == sb.vx, "paddle");
 }
 
-Test(io, checkpoint_restart_is_bit_for_bit, .timeout = 60)
+Test(io, checkpoint_restart_is_bit_for_bit, .timeout = 60 * TEST_TIMEOUT_SCALE)
 {
     char path[] = "/tmp/sph_test_ckpt_XXXXXX";
     char file[64];

@@ -74,7 +74,7 @@ Test(measures, walls_carry_the_weight_and_the_hydrostatic_thrust)
     sph_sim_free(sim);
 }
 
-Test(measures, a_section_counts_the_volume_that_crossed_it, .timeout = 60)
+Test(measures, a_section_counts_the_volume_that_crossed_it, .timeout = 60 * TEST_TIMEOUT_SCALE)
 {
     /* a dam break: what crossed the section is what is now beyond it, up to
      * the compression of the water (its density changes by ~1%) */

@@ -16,12 +16,12 @@ static sph_sim *still_tank(sph_config *cfg)
 
 static void still_water(int boundary);
 
-Test(sim, still_water_stays_still_extrapolated_walls, .timeout = 120)
+Test(sim, still_water_stays_still_extrapolated_walls, .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
     still_water(SPH_BOUNDARY_EXTRAPOLATED);
 }
 
-Test(sim, still_water_stays_still_dynamic_walls, .timeout = 120)
+Test(sim, still_water_stays_still_dynamic_walls, .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
     still_water(SPH_BOUNDARY_DYNAMIC);
 }
@@ -109,7 +109,7 @@ static void compare_threads(int boundary)
     sph_sim_free(b);
 }
 
-Test(sim, one_and_two_threads_give_identical_bits, .timeout = 120)
+Test(sim, one_and_two_threads_give_identical_bits, .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
     compare_threads(SPH_BOUNDARY_EXTRAPOLATED);
     compare_threads(SPH_BOUNDARY_DYNAMIC);
