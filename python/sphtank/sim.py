@@ -71,8 +71,10 @@ def wall_layers(coefh):
 
 class Particles:
     """Numpy views of the particle arrays (no copies): writes go straight to
-    libsph. Valid until particles are added; steps re-sort the contents in
-    place, so follow a particle by ``id``."""
+    libsph. They keep the simulation alive; once particles are added (the
+    store may move) they still read the old values but refuse writes: take
+    ``sim.particles`` again. Steps re-sort the contents in place, so follow a
+    particle by ``id``."""
 
     FIELDS = ("x", "z", "u", "w", "rho", "p", "mass")
     INT_FIELDS = ("kind", "body", "id")
