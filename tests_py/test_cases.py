@@ -210,7 +210,6 @@ def test_absorbing_wavemaker_windows_its_records_on_the_built_flume(paper):
     """The analysis window starts when the wall's reflection is back at the
     paddle in the flume as built (its length rounded to the lattice): the
     --paper flume was once analysed over the coarse one's window."""
-    from sphtank.case import Case  # noqa: F401
     from sphtank.flume import arrival
     from sphtank.runner import RunResult
     case = load_case("absorbing_wavemaker")
