@@ -22,6 +22,14 @@ typedef struct sph_group {
     size_t n_ids;
 } sph_group;
 
+/* A solid outline that the fluid may not enter (solids.c). */
+typedef struct sph_solid {
+    size_t n;
+    double *x, *z;                /* vertices; z points into the same allocation */
+    double xlo, xhi, zlo, zhi;    /* bounding box */
+    double orient;                /* +1 counter-clockwise, -1 clockwise */
+} sph_solid;
+
 /* Every failure goes through here (one breakpoint catches them all): formats
  * the message into the thread's last-error buffer and, if sim is not NULL,
  * into the handle's. Returns status. */
@@ -143,6 +151,8 @@ struct sph_sim {
     size_t nsections;
     sph_group *groups;
     size_t ngroups;
+    sph_solid *solids;
+    size_t nsolids;
 
     double t;
     long step;
@@ -151,6 +161,7 @@ struct sph_sim {
 
     /* Statistics. */
     size_t excluded_domain, excluded_nonfinite;
+    long wall_returns; /* fluid particles put back out of a solid */
     size_t n_fluid0; /* fluid particles ever added */
     double max_mach;
     double max_drho;       /* largest |rho / rho0 - 1| of a fluid particle seen so far */
@@ -188,6 +199,24 @@ void sph_damping_run(sph_sim *sim, double dt);
 /* Adds the volume that crossed each section during the step just taken
  * (measures.c); needs the positions at the step's start (x0, z0). */
 void sph_measure_sections_step(sph_sim *sim);
+
+/* Puts a fluid particle that ended a stage at (*x, *z) inside a solid back
+ * in front of the surface its path from (x0, z0) crossed, without its
+ * velocity into it (solids.c); returns 1 if it was inside. */
+int sph_solids_put_back(const sph_sim *sim, double x0, double z0, double *x, double *z,
+                        double *u, double *w);
+
+/* Whether (x, z) lies in the bounding box of any solid: the cheap test that
+ * spares almost every particle the call above. */
+static inline int sph_solids_near(const sph_solid *sol, size_t n, double x, double z)
+{
+    size_t k;
+    for (k = 0; k < n; ++k)
+        if (x >= sol[k].xlo && x <= sol[k].xhi && z >= sol[k].zlo && z <= sol[k].zhi)
+            return 1;
+    return 0;
+}
+void sph_solids_free(sph_sim *sim);
 
 /* Sums of V_b W and of V_b W times p, u, w, z over the fluid within 2h of
  * (x, z) (the last five only with want_fields), from the cell list of the

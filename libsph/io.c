@@ -240,6 +240,7 @@ static int write_run_state(hid_t f, const sph_sim *s)
              attr_write(f, "n_fluid0", H5T_NATIVE_LONG, &n_fluid0) &&
              attr_write(f, "excluded_domain", H5T_NATIVE_LONG, &exd) &&
              attr_write(f, "excluded_nonfinite", H5T_NATIVE_LONG, &exn) &&
+             attr_write(f, "wall_returns", H5T_NATIVE_LONG, &s->wall_returns) &&
              attr_write(f, "rebuilds", H5T_NATIVE_LONG, &s->rebuilds) &&
              attr_write(f, "need_rebuild", H5T_NATIVE_INT, &s->need_rebuild) &&
              attr_write(f, "started", H5T_NATIVE_INT, &s->started) &&
@@ -472,6 +473,10 @@ static sph_status read_into(sph_sim *s, hid_t f, const char *path, char **meta)
         return sph_fail(s, SPH_EIO, "%s: missing run-state attributes", path);
     if (n_active < 0 || (size_t)n_active > n)
         return sph_fail(s, SPH_EIO, "%s: n_active %ld out of range", path, n_active);
+    /* checkpoints of versions before solids have no count: 0 */
+    if (H5Aexists(f, "wall_returns") > 0 &&
+        !attr_read(f, "wall_returns", H5T_NATIVE_LONG, &s->wall_returns))
+        return sph_fail(s, SPH_EIO, "%s: cannot read the wall_returns attribute", path);
     s->step = step;
     s->n_fluid0 = (size_t)n_fluid0;
     s->excluded_domain = (size_t)exd;

@@ -138,6 +138,7 @@ void sph_sim_free(sph_sim *s)
     while (s->ngroups)
         free(s->groups[--s->ngroups].member);
     free(s->groups);
+    sph_solids_free(s);
     free(s->bodies);
     free(s->stage);
     sph_neighbors_free(s->nb);
@@ -441,6 +442,7 @@ void sph_sim_stats(const sph_sim *s, sph_stats *o)
     }
     o->excluded_domain = s->excluded_domain;
     o->excluded_nonfinite = s->excluded_nonfinite;
+    o->wall_returns = s->wall_returns;
     o->max_mach = s->max_mach;
     o->max_density_error = s->max_drho;
     o->dt_limit = s->dt_limit;

@@ -206,8 +206,9 @@ static void save_state(sph_sim *s)
 }
 
 /* Fluid update phi = phi0 + dt F; positions with velocity u0 + dtu F_u
- * (plus the XSPH correction). */
-static void stage_fluid(sph_sim *s, double dt, double dtu)
+ * (plus the XSPH correction). A particle that this moves into a solid is
+ * put back (solids.h); with count, it is added to wall_returns. */
+static void stage_fluid(sph_sim *s, double dt, double dtu, int count)
 {
     /* local restrict pointers: through s, every store could alias the
      * handle, and the loop would reload each array pointer per particle */
@@ -219,9 +220,11 @@ static void stage_fluid(sph_sim *s, double dt, double dtu)
     const double *restrict drhodt = s->drhodt, *restrict ux = s->ux, *restrict wx = s->wx;
     double *restrict x = s->x, *restrict z = s->z, *restrict u = s->u, *restrict w = s->w;
     double *restrict rho = s->rho;
-    long i;
+    const sph_solid *sol = s->solids;
+    const size_t nsol = s->nsolids;
+    long i, returns = 0;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) reduction(+ : returns)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         double vx, vz;
@@ -238,7 +241,11 @@ static void stage_fluid(sph_sim *s, double dt, double dtu)
         u[i] = u0[i] + dt * dudt[i];
         w[i] = w0[i] + dt * dwdt[i];
         rho[i] = rho0[i] + dt * drhodt[i];
+        if (nsol && sph_solids_near(sol, nsol, x[i], z[i]))
+            returns += sph_solids_put_back(s, x0[i], z0[i], &x[i], &z[i], &u[i], &w[i]);
     }
+    if (count)
+        s->wall_returns += returns;
 }
 
 static void finish_bodies(sph_sim *s, double t)
@@ -369,7 +376,7 @@ sph_status sph_sim_step(sph_sim *s)
     /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
     t0 = sph_wtime();
     save_state(s);
-    stage_fluid(s, 0.5 * dt, 0.0);
+    stage_fluid(s, 0.5 * dt, 0.0, 0);
     stage_solids(s, 0.5 * dt, s->t + 0.5 * dt, s->drhodt);
     s->t_integrate += sph_wtime() - t0;
     st = exclude_bad(s, "after the predictor");
@@ -383,7 +390,7 @@ sph_status sph_sim_step(sph_sim *s)
     s->pairs_per_step += pairs;
     s->t_forces += sph_wtime() - t0;
     t0 = sph_wtime();
-    stage_fluid(s, dt, 0.5 * dt);
+    stage_fluid(s, dt, 0.5 * dt, 1);
     stage_solids(s, dt, s->t + dt, s->drhodt);
     finish_bodies(s, s->t + dt);
     s->t_integrate += sph_wtime() - t0;

@@ -331,6 +331,8 @@ Test(errors, null_arguments_are_refused)
     cr_assert_eq(sph_measure_add_group(NULL, 1, &body, NULL), SPH_EINVAL);
     cr_assert_eq(sph_measure_force(NULL, 0, 0.0, 0.0, &v, &v, &v), SPH_EINVAL);
     cr_assert_eq(sph_measure_wall_pressure(NULL, 0.0, 0.0, &v), SPH_EINVAL);
+    cr_assert_eq(sph_sim_add_solid(NULL, 1, &x, &z, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_solid_count(NULL), 0);
     sph_io_free(NULL);
     sph_sim_free(NULL);
     /* and a real handle with NULL outputs */
@@ -343,6 +345,7 @@ Test(errors, null_arguments_are_refused)
     cr_assert_eq(sph_measure_add_group(sim, 1, NULL, NULL), SPH_EINVAL);
     cr_assert_eq(sph_measure_force(sim, 0, 0.0, 0.0, NULL, NULL, NULL), SPH_EINVAL);
     cr_assert_eq(sph_measure_wall_pressure(sim, 0.0, 0.0, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_add_solid(sim, 3, NULL, NULL, NULL), SPH_EINVAL);
     cr_assert_eq(sph_sim_step_paddles(sim, 1, NULL, NULL, NULL, 0.5, NULL, NULL, NULL),
                  SPH_EINVAL);
     sph_sim_free(sim);

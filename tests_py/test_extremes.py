@@ -359,6 +359,22 @@ def test_fluid_in_a_corner_never_leaks():
     assert np.all(r.column("leaked") == 0)
 
 
+@pytest.mark.parametrize("boundary", ["extrapolated", "dynamic"])
+def test_a_dam_break_against_a_wall_loses_no_particle(boundary):
+    # a 0.3 m column at H/dx 30 hits the far wall at t ~ 0.35 s, runs up it
+    # and plunges back onto the flow by 1 s: no particle may end up behind
+    # the bed or a wall, whichever wall model holds them
+    s = st.Scene(dx=0.01, depth=0.3, name="dam_wall")
+    s.tank(length=0.9, height=0.7)
+    s.fluid_box(0.0, 0.0, 0.3, 0.3)
+    s.physics(viscosity="artificial", alpha=0.1, sps=False, coefsound=20.0,
+              boundary=boundary)
+    s.sampler("leaked", lambda sim: leaked(sim, s))
+    r, _ = run(s, 1.0, gauge_every=0.01)
+    assert_healthy(r)
+    assert np.all(r.column("leaked") == 0)
+
+
 def test_mls_on_an_isolated_droplet_stays_finite():
     # a single particle falling through air: its MLS matrix is singular
     # every step, so the filter must fall back to Shepard without NaN

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import sphtank as st
+from sphtank import geometry
 from sphtank.sim import BOUNDARY, FLUID, MOVING
 
 
@@ -53,6 +54,27 @@ def test_walls_are_as_deep_as_the_kernel_reaches(coefh, layers):
     assert np.allclose(np.unique(np.round(bed, 6)), -0.02 * (np.arange(layers)[::-1] + 0.5))
 
 
+def test_the_bed_walls_and_solids_become_outlines_that_hold_every_particle():
+    s = st.Scene(dx=0.02, depth=0.2)
+    s.tank(length=1.0, height=0.4)
+    s.piston(wave=st.RegularWave(0.02, 1.0))  # replaces the left wall
+    dike = [(0.6, 0.0), (0.9, 0.15), (0.9, 0.0)]
+    s.solid(dike, name="dike")
+    s.fill()
+    b = s.build()
+    # the bed, the right wall and the dike; the paddle moves, so it is none
+    assert len(b.outlines) == 3
+    assert np.allclose(b.outlines[-1], dike)
+    fluid = np.column_stack([b.x[b.kind == FLUID], b.z[b.kind == FLUID]])
+    for poly in b.outlines:
+        assert not np.any(geometry.inside_polygon(fluid, poly)), "fluid starts inside"
+    # the bed's outline reaches under the paddle's whole stroke and to the far wall
+    bed = b.outlines[0]
+    under = b.x[(b.kind == BOUNDARY) & (b.z < 0)]
+    assert bed[:, 0].min() <= under.min() and bed[:, 0].max() >= under.max()
+    assert s.physics(no_penetration=False).build().outlines == []
+
+
 def test_too_shallow_walls_are_refused():
     s = st.Scene(dx=0.02, depth=0.2, wall_layers=2).physics(coefh=1.4)
     with pytest.raises(ValueError, match="wall_layers 2 is too few for coefh 1.4"):
@@ -77,6 +99,8 @@ def test_too_shallow_walls_are_refused():
      "unknown physics option 'viscocity'"),
     (lambda: st.Scene(dx=0.02, depth=0.45).physics(filter="gauss"), "filter 'gauss' must be"),
     (lambda: st.Scene(dx=0.02, depth=0.45).physics(dt=-1.0), "dt -1.0 must be"),
+    (lambda: st.Scene(dx=0.02, depth=0.45).physics(no_penetration="yes"),
+     "no_penetration 'yes' must be True or False"),
     (lambda: st.Scene(dx=0.02, depth=0.45).fill().build(), "no tank"),
     (lambda: st.Scene(dx=0.02, depth=0.45).tank(3, 0.8).build(), "no fluid"),
     (lambda: st.Scene(dx=0.02, depth=0.45).fluid_box(1, 0, 0.5, 1), "positive size"),

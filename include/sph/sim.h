@@ -58,6 +58,7 @@ typedef struct sph_stats {
     size_t n_fluid, n_boundary, n_moving, n_excluded;
     size_t excluded_domain;    /* excluded because they left the domain */
     size_t excluded_nonfinite; /* excluded because a field became non-finite or rho <= 0 */
+    long wall_returns;      /* fluid particles put back out of a solid (solids.h) */
     double max_mach;        /* largest |u| / c0 of a fluid particle seen so far */
     double max_density_error; /* largest |rho / rho0 - 1| of a fluid particle seen so far */
     double dt_limit;        /* largest fixed dt the last step would have accepted [s] */

@@ -15,6 +15,7 @@
 #include "sph/damping.h"
 #include "sph/gauges.h"
 #include "sph/measures.h"
+#include "sph/solids.h"
 #include "sph/waves.h"
 #include "sph/io.h"
 

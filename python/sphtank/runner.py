@@ -215,6 +215,8 @@ class Runner:
                 sim.set_body_motion(p.body, law[0], law[1], law[2], 0.0, p.ramp)
         for zn in b.zones:
             sim.add_damping_zone(zn["x_start"], zn["x_end"], zn["alpha"], zn["tau"])
+        for poly in b.outlines:
+            sim.add_solid(poly)
         sim.sort()  # so that samplers see the active particles at t = 0
         for m in b.measures:
             m.attach(sim, b, None)
@@ -316,6 +318,8 @@ class Runner:
             self.sim, meta = resume
             _check_same_scene(meta, self.built, self.sim)
             self._check_folder_is_the_runs()
+            for poly in b.outlines:  # a checkpoint holds particles, not geometry
+                self.sim.add_solid(poly)
             st = meta["runner"]
             for m, ms in zip(b.measures, st.get("measures", [])):
                 m.attach(self.sim, b, ms)
@@ -491,10 +495,13 @@ class Runner:
             "ns_per_particle_step": 1e9 * c_loop / max((steps - steps0) * s["n"], 1),
             "ns_per_particle_step_wall": segments[-1]["ns_per_particle_step_wall"],
             "max_mach": s["max_mach"], "max_density_error": s["max_density_error"],
+            "speed_of_sound": dict(b.sound, c0_m_per_s=b.sound["coefsound"] * math.sqrt(
+                b.config["g"] * b.config["depth"])),
             "excluded": int(s["n_excluded"]),
             "mass_kg_per_m": {"initial": self.mass0, "final": math.fsum(sim.particles.mass)},
             "excluded_domain": int(s["excluded_domain"]),
             "excluded_nonfinite": int(s["excluded_nonfinite"]),
+            "wall_returns": int(s["wall_returns"]),
             "exclusion_report": sim.exclusion_report(),
             "mean_neighbors": s["mean_neighbors"],
             "time_share": {k[2:]: s[k] / max(wall, 1e-12) for k in

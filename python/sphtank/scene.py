@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from . import geometry
+from . import geometry, sound
 from .validate import integer, number, positive
 from .sim import BOUNDARY, FLUID, MOVING, make_config, wall_layers as layers_needed
 from .wavemaker import Paddle
@@ -25,12 +25,16 @@ from .wavemaker import Paddle
 #: (Wendland, laminar + SPS, MLS every 30 steps), with h = 1.98 dx (coefh 1.4;
 #: narrower kernels damp waves, docs/numerics.md section 7), a CFL 0.15 time
 #: step (fixed dt 5e-5 s is the paper's; pass dt=5e-5) and extrapolated walls
-#: (boundary="dynamic" is the paper's dynamic boundary particles).
+#: (boundary="dynamic" is the paper's dynamic boundary particles). With
+#: no_penetration the tank and the solids are also given to libsph as
+#: outlines, and a particle pushed into one is put back (solids.h).
+#: coefsound "auto" follows from the fastest flow the scene is expected to
+#: make (sound.py); a number fixes it.
 DEFAULT_PHYSICS = {
     "kernel": "wendland", "coefh": 1.4, "viscosity": "laminar", "alpha": 0.01,
     "nu": 1e-6, "sps": True, "xsph": False, "delta": 0.0, "filter": "mls",
-    "filter_period": 30, "dt": "cfl", "cfl": 0.15, "coefsound": 10.0,
-    "boundary": "extrapolated",
+    "filter_period": 30, "dt": "cfl", "cfl": 0.15, "coefsound": "auto",
+    "boundary": "extrapolated", "no_penetration": True,
 }
 _CHOICES = {"kernel": ("wendland", "cubic"), "viscosity": ("laminar", "artificial"),
             "filter": ("mls", "shepard", "none"), "boundary": ("dynamic", "extrapolated")}
@@ -204,12 +208,13 @@ class Scene:
 
     def damping_zone(self, x_start, x_end, alpha=2.0, tau=0.2):
         """Eq. 27 zone from x_start (no damping) to x_end (velocity zero);
-        tau is the relaxation time of the rate form (see libsph damping.h)."""
+        tau is the relaxation time of the rate form (see libsph damping.h);
+        tau=0 applies the paper's factor literally, once per step."""
         x_start = number("damping zone x_start", x_start)
         x_end = number("damping zone x_end", x_end)
         if x_start == x_end:
             raise ValueError(f"damping zone [{x_start}, {x_end}] must have non-zero length")
-        tau = positive("damping tau", tau, hi=1e3)
+        tau = number("damping tau", tau, 0.0, 1e3)
         alpha = number("damping alpha", alpha, 0.0, 1e3)
         self.zones.append({"x_start": float(x_start), "x_end": float(x_end),
                            "alpha": float(alpha), "tau": float(tau)})
@@ -287,11 +292,11 @@ class Scene:
                 raise ValueError(f"{key} {value!r} must be one of {', '.join(_CHOICES[key])}")
             if key == "dt" and value != "cfl":
                 positive("dt", value, hi=1.0)
-            if key in _NUMERIC:
+            if key in _NUMERIC and not (key == "coefsound" and value == "auto"):
                 value = number(key, value, *_NUMERIC[key])
             if key == "filter_period":
                 value = integer("filter_period", value, 1, 10**6)
-            if key in ("sps", "xsph") and not isinstance(value, bool):
+            if key in ("sps", "xsph", "no_penetration") and not isinstance(value, bool):
                 raise ValueError(f"{key} {value!r} must be True or False")
             self.options[key] = value
         return self
@@ -437,11 +442,16 @@ class Scene:
             if hi <= tank["x0"] or lo >= tank["x1"]:
                 raise ValueError(f"damping zone [{zn['x_start']:g}, {zn['x_end']:g}] lies "
                                  f"outside the tank [{tank['x0']:g}, {tank['x1']:g}]")
+        if self.options["coefsound"] == "auto":
+            coefsound, why = sound.choose(self, tank, fluid, u[:len(fluid)], w[:len(fluid)])
+        else:
+            coefsound, why = float(self.options["coefsound"]), "set by the scene"
         top = self.bed + tank["height"]
         zmax = self.domain_top if self.domain_top is not None else top + 0.5 * tank["height"]
         margin = 4.0 * dx
         config = self._config(xs.min() - margin - 4.0 * max([0.0] + [p.stroke for p in self.paddles]),
                               xs.max() + margin, zs.min() - margin, max(zmax, zs.max() + margin))
+        config["coefsound"] = coefsound
         make_config(config)  # the library's own range checks, before anything runs
         # particle ids are the order of adding: fluid, then walls, then paddles
         ids = {s["name"]: (len(fluid) + np.nonzero(solid_of == i)[0]).astype(np.int32)
@@ -454,11 +464,31 @@ class Scene:
         if dup:
             raise ValueError(f"two gauges or measures share the column name "
                              f"{dup[0]!r}: give one a name=")
+        outlines = self._outlines(tank) if self.options["no_penetration"] else []
         return Built(x=xs, z=zs, u=u, w=w, kind=kind, body=body, bodies=bodies,
-                     measures=self.measures, solid_ids=ids,
+                     measures=self.measures, solid_ids=ids, outlines=outlines,
+                     sound={"coefsound": coefsound, "reason": why},
                      paddles=self.paddles, samplers=self.samplers,
                      zones=self.zones, gauges=self.gauges, probes=self.probes, config=config,
                      level=self.level, scene=self.describe())
+
+    def _outlines(self, tank):
+        """The solids the fluid may not enter: the bed, the tank's walls (as
+        thick as their layers) and every solid()."""
+        dx, nl = self.dx, self.wall_layers
+        x0, x1, top = tank["x0"], tank["x1"], self.bed + tank["height"]
+        behind = max([dx] + [4.0 * p.stroke + 0.1 * self.depth for p in self.paddles])
+        lo, thick = self.bed - (nl + 1) * dx, (nl + 1) * dx
+        left, right = x0 - behind - thick, x1 + thick
+
+        def box(xa, za, xb, zb):
+            return np.array([(xa, za), (xb, za), (xb, zb), (xa, zb)])
+        out = [box(left, lo, right, self.bed)]
+        if tank["left_wall"] and not any(abs(p.x - x0) < 1e-9 for p in self.paddles):
+            out.append(box(x0 - thick, lo, x0, top))
+        if tank["right_wall"]:
+            out.append(box(x1, lo, x1 + thick, top))
+        return out + [s["poly"] for s in self._solids]
 
     def _config(self, xmin, xmax, zmin, zmax):
         o = self.options

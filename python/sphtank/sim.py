@@ -228,6 +228,18 @@ class Simulation:
                                                 float(volume0), h))
         return h[0]
 
+    def add_solid(self, vertices):
+        """A fixed solid outline that fluid particles may not enter (solids.h);
+        returns its handle."""
+        v = np.ascontiguousarray(vertices, dtype=float)
+        if v.ndim != 2 or v.shape[1] != 2:
+            raise ValueError(f"solid vertices must be (x, z) pairs, got shape {v.shape}")
+        x, z = np.ascontiguousarray(v[:, 0]), np.ascontiguousarray(v[:, 1])
+        h = ffi.new("int32_t *")
+        self._check(lib.sph_sim_add_solid(self._h, len(v), ffi.cast("double *", x.ctypes.data),
+                                          ffi.cast("double *", z.ctypes.data), h))
+        return h[0]
+
     def section_volume(self, handle):
         out = ffi.new("double *")
         self._check(lib.sph_measure_section(self._h, int(handle), out))

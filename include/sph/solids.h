@@ -1,0 +1,27 @@
+/* Solids that the fluid may not enter. Wall particles hold the fluid back by
+ * pressure, and under breaking waves and impacts a few particles can be
+ * pushed through the wall layers. Registered solid outlines stop that: a
+ * fluid particle that ends a stage of the step more than half a spacing
+ * inside a solid (past the first layer of wall particles, where the wall's
+ * pressure has failed to hold it) is mirrored back across that layer's line
+ * and loses its velocity into the wall. Particles that stay in front of the
+ * first layer are left to the wall's pressure, so calm runs are unchanged;
+ * a run counts the particles put back (sph_stats.wall_returns). */
+#ifndef SPH_SOLIDS_H
+#define SPH_SOLIDS_H
+
+#ifndef SPH_CDEF
+#include <stddef.h>
+#include <stdint.h>
+#endif
+#include "sph/sim.h"
+
+/* A fixed solid given by the n >= 3 vertices (x[k], z[k]) of its outline, a
+ * simple polygon in either orientation; the arrays are copied. Moving bodies
+ * (paddles) are not solids. *handle (may be NULL) numbers it from 0. */
+sph_status sph_sim_add_solid(sph_sim *sim, size_t n, const double *x, const double *z,
+                             int32_t *handle);
+
+size_t sph_sim_solid_count(const sph_sim *sim);
+
+#endif

@@ -1,0 +1,160 @@
+/* Solids that the fluid may not enter (solids.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+sph_status sph_sim_add_solid(sph_sim *s, size_t n, const double *x, const double *z,
+                             int32_t *handle)
+{
+    sph_solid *grown, *sol;
+    double area = 0.0;
+    size_t k;
+    if (!s || !x || !z)
+        return sph_fail(s, SPH_EINVAL, "sph_sim_add_solid: sim, x, z must not be NULL");
+    sph_clear_error(s);
+    if (n < 3)
+        return sph_fail(s, SPH_EINVAL, "a solid needs at least 3 vertices, got %zu", n);
+    for (k = 0; k < n; ++k)
+        if (!(isfinite(x[k]) && isfinite(z[k])))
+            return sph_fail(s, SPH_EINVAL, "solid vertex %zu (%g, %g) is not finite", k,
+                            x[k], z[k]);
+    for (k = 0; k < n; ++k) {
+        const size_t j = (k + 1) % n;
+        area += x[k] * z[j] - x[j] * z[k];
+    }
+    if (!(fabs(area) > 1e-12))
+        return sph_fail(s, SPH_EINVAL, "solid outline of %zu vertices has zero area", n);
+    grown = realloc(s->solids, (s->nsolids + 1) * sizeof *grown);
+    if (!grown)
+        return sph_fail(s, SPH_ENOMEM, "out of memory for a solid");
+    s->solids = grown;
+    sol = &s->solids[s->nsolids];
+    sol->x = sph_alloc(2 * n, sizeof *sol->x);
+    if (!sol->x)
+        return sph_fail(s, SPH_ENOMEM, "out of memory for a solid of %zu vertices", n);
+    sol->z = sol->x + n;
+    memcpy(sol->x, x, n * sizeof *x);
+    memcpy(sol->z, z, n * sizeof *z);
+    sol->n = n;
+    sol->orient = area > 0.0 ? 1.0 : -1.0;
+    sol->xlo = sol->xhi = x[0];
+    sol->zlo = sol->zhi = z[0];
+    for (k = 1; k < n; ++k) {
+        sol->xlo = fmin(sol->xlo, x[k]);
+        sol->xhi = fmax(sol->xhi, x[k]);
+        sol->zlo = fmin(sol->zlo, z[k]);
+        sol->zhi = fmax(sol->zhi, z[k]);
+    }
+    if (handle)
+        *handle = (int32_t)s->nsolids;
+    s->nsolids++;
+    return SPH_OK;
+}
+
+size_t sph_sim_solid_count(const sph_sim *s) { return s ? s->nsolids : 0; }
+
+void sph_solids_free(sph_sim *s)
+{
+    while (s->nsolids)
+        free(s->solids[--s->nsolids].x);
+    free(s->solids);
+    s->solids = NULL;
+}
+
+/* Even-odd rule; points on an edge may go either way. */
+static int inside(const sph_solid *sol, double px, double pz)
+{
+    size_t k, j;
+    int in = 0;
+    if (px < sol->xlo || px > sol->xhi || pz < sol->zlo || pz > sol->zhi)
+        return 0;
+    for (k = 0, j = sol->n - 1; k < sol->n; j = k++) {
+        const double xk = sol->x[k], zk = sol->z[k], xj = sol->x[j], zj = sol->z[j];
+        if ((zk > pz) != (zj > pz) && px < xj + (pz - zj) * (xk - xj) / (zk - zj))
+            in = !in;
+    }
+    return in;
+}
+
+/* The edge the path (ax, az) -> (bx, bz) first crosses, or the one nearest
+ * to its end when the path starts inside too. */
+static size_t crossed_edge(const sph_solid *sol, double ax, double az, double bx, double bz)
+{
+    const double rx = bx - ax, rz = bz - az;
+    double best_t = HUGE_VAL, best_d = HUGE_VAL;
+    size_t k, e = SIZE_MAX, near = 0;
+    for (k = 0; k < sol->n; ++k) {
+        const size_t j = (k + 1) % sol->n;
+        const double qx = sol->x[j] - sol->x[k], qz = sol->z[j] - sol->z[k];
+        const double wx = sol->x[k] - ax, wz = sol->z[k] - az;
+        const double den = rx * qz - rz * qx, q2 = qx * qx + qz * qz;
+        double f, ex, ez, d;
+        if (den != 0.0) {
+            const double t = (wx * qz - wz * qx) / den, u = (wx * rz - wz * rx) / den;
+            if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0 && t < best_t) {
+                best_t = t;
+                e = k;
+            }
+        }
+        /* distance from the end of the path to this edge */
+        f = q2 > 0.0 ? ((bx - sol->x[k]) * qx + (bz - sol->z[k]) * qz) / q2 : 0.0;
+        f = f < 0.0 ? 0.0 : f > 1.0 ? 1.0 : f;
+        ex = sol->x[k] + f * qx - bx;
+        ez = sol->z[k] + f * qz - bz;
+        d = ex * ex + ez * ez;
+        if (d < best_d) {
+            best_d = d;
+            near = k;
+        }
+    }
+    return e != SIZE_MAX ? e : near;
+}
+
+/* A particle that ended inside sol more than `layer` (half a spacing: the
+ * line of the first wall particles) behind the edge its path crossed has got
+ * past the wall's pressure. It is mirrored back across that line (ending
+ * between it and the surface, where the pressure acts) and loses its
+ * velocity into the wall. Returns 1 if it was moved. Shallower particles are
+ * the wall's pressure's to push back, as without an outline. */
+static int put_back(const sph_solid *sol, double layer, double ax, double az, double *x,
+                    double *z, double *u, double *w)
+{
+    const size_t k = crossed_edge(sol, ax, az, *x, *z), j = (k + 1) % sol->n;
+    const double qx = sol->x[j] - sol->x[k], qz = sol->z[j] - sol->z[k];
+    const double len = sqrt(qx * qx + qz * qz);
+    /* outward normal of a counter-clockwise outline is the edge turned clockwise */
+    const double nx = sol->orient * qz / len, nz = -sol->orient * qx / len;
+    const double past = (sol->x[k] - *x) * nx + (sol->z[k] - *z) * nz - layer;
+    double out, vn;
+    if (!(past > 0.0))
+        return 0;
+    out = past + fmin(past, layer);
+    *x += out * nx;
+    *z += out * nz;
+    vn = *u * nx + *w * nz;
+    if (vn < 0.0) {
+        *u -= vn * nx;
+        *w -= vn * nz;
+    }
+    return 1;
+}
+
+int sph_solids_put_back(const sph_sim *s, double x0, double z0, double *x, double *z,
+                        double *u, double *w)
+{
+    const double layer = 0.5 * s->cfg.dx;
+    int pass, hit = 1, returned = 0;
+    /* a particle put back into a neighbouring solid (a corner) is put back
+     * again; a few passes settle every corner of an outline */
+    for (pass = 0; pass < 4 && hit; ++pass) {
+        size_t k;
+        hit = 0;
+        for (k = 0; k < s->nsolids; ++k)
+            if (inside(&s->solids[k], *x, *z) &&
+                put_back(&s->solids[k], layer, x0, z0, x, z, u, w))
+                hit = returned = 1;
+    }
+    return returned;
+}

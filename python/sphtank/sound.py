@@ -1,0 +1,140 @@
+"""The speed of sound a scene needs. Weak compressibility holds while the
+flow's Mach number |u| / c0 stays below 0.1 (density errors ~ Ma^2 below
+1%), with c0 = coefsound sqrt(g d). With coefsound="auto" (the default) the
+scene estimates the fastest flow it will make and takes the coefsound that
+puts that speed at Mach 0.1, never below 10 (still water's hydrostatic
+compression 1/coefsound^2 is 1% there):
+
+- a paddle's wave that breaks (steeper than half the Miche limit, or meeting
+  a sloping face or a submerged crest): its breaking crest, 1.5 times the
+  celerity at the peak period (a plunging jet runs a little faster than the
+  crest); otherwise the orbital speed at the crest of its standing wave
+  against a wall, omega H coth(kd);
+- water above a dry part of the tank that lies lower than the water's top
+  (a dam break's column, the lee of a dike): the front of a dam break of
+  that height on a dry bed, 2 sqrt(g drop) (Ritter);
+- twice the largest initial velocity given by initial_velocity().
+
+The height of a wave is its target height; for an irregular sea the highest
+wave of about a thousand, 1.86 Hs (Rayleigh); for a paddle record or a
+target elevation series, twice the paddle's stroke through the piston's
+transfer function at the peak period."""
+import math
+
+import numpy as np
+
+from . import waves
+from .signals import IrregularWave, SolitaryWave
+from .wavemaker import RegularWave
+
+MACH = 0.1
+MIN_COEFSOUND = 10.0
+JET = 1.5           # a breaking crest's speed, in celerities
+HMAX_OVER_HS = 1.86  # the highest of ~1000 Rayleigh-distributed waves
+BREAKING_DEPTH = 0.78  # a wave breaks where H exceeds 0.78 of the depth
+
+
+def _height_and_celerity(paddle, depth, g):
+    w = paddle.wave
+    if w is None:
+        return 0.0, 0.0
+    if isinstance(w, SolitaryWave):
+        return w.height, math.sqrt(g * (depth + w.height))
+    if isinstance(w, RegularWave):
+        h = w.height
+    elif isinstance(w, IrregularWave):
+        h = HMAX_OVER_HS * w.hs
+    else:  # a paddle record or a target elevation: from the stroke
+        h = 2.0 * paddle.stroke * paddle.c0
+    return h, _omega(w) / paddle.k
+
+
+def _omega(wave):
+    return wave.omega if isinstance(wave, RegularWave) else 2.0 * math.pi / wave.peak_period()
+
+
+def _breaks_on(solids, level, height):
+    """A face that crosses the still-water level and is not vertical (a
+    slope: the wave breaks and runs up it), or a crest submerged by less
+    than height / 0.78."""
+    for s in solids:
+        poly = s["poly"]
+        top = poly[:, 1].max()
+        if top < level and height > BREAKING_DEPTH * (level - top):
+            return f"breaks over the submerged crest of solid '{s['name']}'"
+        for a, b in zip(poly, np.roll(poly, -1, axis=0)):
+            lo, hi = sorted((a[1], b[1]))
+            if lo < level < hi and abs(b[0] - a[0]) > 0.05 * (hi - lo):
+                return f"breaks on the sloping face of solid '{s['name']}'"
+    return None
+
+
+def _ground(x, bed, solids):
+    """Height of the highest solid surface (or the bed) on the vertical at x."""
+    z = bed
+    for s in solids:
+        poly = s["poly"]
+        for a, b in zip(poly, np.roll(poly, -1, axis=0)):
+            if min(a[0], b[0]) <= x <= max(a[0], b[0]) and a[0] != b[0]:
+                z = max(z, a[1] + (x - a[0]) * (b[1] - a[1]) / (b[0] - a[0]))
+    return z
+
+
+def _drop(scene, tank, fluid, wave_height):
+    """How far the water can fall onto a dry part of the tank: the water's
+    top (with the highest wave's crest) above the lowest dry ground."""
+    dx = scene.dx
+    columns = np.arange(tank["x0"] + 0.5 * dx, tank["x1"], dx)
+    xs = np.sort(fluid[:, 0])
+    if xs.size == 0 or columns.size == 0:
+        return 0.0, None
+    i = np.clip(np.searchsorted(xs, columns), 1, xs.size - 1)
+    near = np.minimum(np.abs(xs[i] - columns), np.abs(xs[i - 1] - columns))
+    dry = columns[near > dx]
+    if dry.size == 0:
+        return 0.0, None
+    ground = np.array([_ground(x, scene.bed, scene._solids) for x in dry])
+    top = max(float(fluid[:, 1].max()) + 0.5 * dx, scene.level + wave_height)
+    k = int(np.argmin(ground))
+    return top - ground[k], float(dry[k])
+
+
+def choose(scene, tank, fluid, u, w):
+    """(coefsound, reason) for the built scene."""
+    g, d = scene.g, scene.depth
+    speeds = [(0.0, "still water")]
+    for p in scene.paddles:
+        h, c = _height_and_celerity(p, d, g)
+        if h <= 0.0:
+            continue
+        if isinstance(p.wave, SolitaryWave):
+            speeds.append((c, f"a solitary wave of {h:g} m runs at sqrt(g (d + H)) = "
+                              f"{c:.3g} m/s"))
+            continue
+        k = p.k
+        steep = h * k / (2.0 * math.pi) > 0.5 * 0.142 * math.tanh(k * d)
+        where = "is steeper than half the Miche limit" if steep else \
+            _breaks_on(scene._solids, scene.level, h)
+        if where:
+            speeds.append((JET * c, f"the {h:.3g} m wave {where}: {JET:g} x its celerity "
+                                    f"{c:.3g} m/s"))
+        else:
+            orbital = _omega(p.wave) * h / math.tanh(k * d)
+            speeds.append((orbital, f"the {h:.3g} m wave's orbital speed at a wall, "
+                                    f"omega H coth(kd) = {orbital:.3g} m/s"))
+    heights = [_height_and_celerity(p, d, g)[0] for p in scene.paddles]
+    drop, at = _drop(scene, tank, fluid, max(heights, default=0.0))
+    if drop > 0.0:
+        v = 2.0 * math.sqrt(g * drop)
+        speeds.append((v, f"water falls {drop:.3g} m onto dry ground at x = {at:.3g} m: "
+                          f"a dam-break front 2 sqrt(g drop) = {v:.3g} m/s"))
+    if len(u):
+        v0 = 2.0 * float(np.max(np.hypot(u, w)))
+        speeds.append((v0, f"twice the largest initial velocity, {v0:.3g} m/s"))
+    v, why = max(speeds, key=lambda s: s[0])
+    need = v / (MACH * math.sqrt(g * d))
+    coefsound = max(MIN_COEFSOUND, math.ceil(2.0 * need) / 2.0)
+    if coefsound == MIN_COEFSOUND:
+        return coefsound, (f"{MIN_COEFSOUND:g}, the least that keeps still water's "
+                           f"compression at 1% (fastest expected flow: {why})")
+    return coefsound, f"Mach {MACH:g} at the fastest expected flow: {why}"

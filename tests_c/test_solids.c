@@ -1,0 +1,177 @@
+/* Solids the fluid may not enter: a particle thrown at one is put back in
+ * front of the first layer of wall particles, whatever the boundary model,
+ * and calm water is left exactly as it was. */
+#include <criterion/criterion.h>
+#include <math.h>
+
+#include "helpers.h"
+
+/* One fluid particle at (x, z) with velocity (u, w) above a bed (z < 0) of
+ * boundary particles, in a domain deep enough that nothing leaves it. */
+static sph_sim *one_particle(double x, double z, double u, double w, int boundary)
+{
+    sph_config cfg = sph_config_default();
+    test_buf b = {0};
+    sph_sim *sim = NULL;
+    const double dx = 0.02;
+    double uu[1], ww[1];
+    size_t k;
+    cfg.dx = dx;
+    cfg.depth = 0.2;
+    cfg.boundary = boundary;
+    cfg.sps = 0;
+    cfg.xmin = -0.5;
+    cfg.xmax = 1.5;
+    cfg.zmin = -1.0;
+    cfg.zmax = 1.0;
+    buf_wall(&b, -0.2, 0.0, 1.2, 0.0, 0.0, 1.0, dx, sph_config_wall_layers(&cfg),
+             SPH_BOUNDARY, -1);
+    cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_particles(sim, b.n, b.x, b.z, NULL, NULL, NULL, NULL, b.kind,
+                                    NULL) == SPH_OK, "%s", sph_last_error());
+    uu[0] = u;
+    ww[0] = w;
+    {
+        const int32_t kind = SPH_FLUID;
+        cr_assert(sph_sim_add_particles(sim, 1, &x, &z, uu, ww, NULL, NULL, &kind, NULL) ==
+                  SPH_OK, "%s", sph_last_error());
+    }
+    for (k = 0; k < b.n; ++k)
+        cr_assert(b.kind[k] == SPH_BOUNDARY);
+    buf_free(&b);
+    return sim;
+}
+
+static void fluid_particle(sph_sim *sim, double *x, double *z, double *u, double *w)
+{
+    sph_particles v;
+    size_t i;
+    sph_sim_particles(sim, &v);
+    for (i = 0; i < v.n; ++i)
+        if (v.kind[i] == SPH_FLUID) {
+            *x = v.x[i]; *z = v.z[i]; *u = v.u[i]; *w = v.w[i];
+            return;
+        }
+    cr_assert_fail("the fluid particle is gone");
+}
+
+static void thrown_at_the_bed(int boundary)
+{
+    /* the bed as an outline (clockwise, to check either orientation works) */
+    const double bx[4] = {-0.2, -0.2, 1.2, 1.2}, bz[4] = {-0.5, 0.0, 0.0, -0.5};
+    sph_sim *sim = one_particle(0.5, 0.002, 3.0, -40.0, boundary);
+    sph_stats st;
+    double x, z, u, w, x1, z1;
+    int32_t h = -1;
+    int k;
+    cr_assert(sph_sim_add_solid(sim, 4, bx, bz, &h) == SPH_OK, "%s", sph_last_error());
+    cr_assert(h == 0 && sph_sim_solid_count(sim) == 1);
+    /* 40 m/s down from 2 mm: a step at this c0 takes it through the bed
+     * unless it is put back */
+    for (k = 0; k < 20; ++k) {
+        cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
+        fluid_particle(sim, &x, &z, &u, &w);
+        /* never past the first layer's line, half a spacing into the bed */
+        cr_assert(z >= -0.01, "step %d: particle at z = %g, past the first layer", k, z);
+    }
+    sph_sim_stats(sim, &st);
+    cr_assert(st.wall_returns >= 1, "returns %ld", st.wall_returns);
+    cr_assert(st.n_excluded == 0, "nothing excluded (%zu)", st.n_excluded);
+    /* the velocity into the bed is gone; along it the particle keeps going */
+    fluid_particle(sim, &x1, &z1, &u, &w);
+    cr_assert(w > -5.0, "w = %g: the 40 m/s into the bed is gone", w);
+    cr_assert(u > 0.5 && x1 > 0.5, "u = %g, x = %g: it slides on along the bed", u, x1);
+    sph_sim_free(sim);
+}
+
+Test(solids, a_particle_thrown_at_the_bed_stays_out_extrapolated_walls)
+{
+    thrown_at_the_bed(SPH_BOUNDARY_EXTRAPOLATED);
+}
+
+Test(solids, a_particle_thrown_at_the_bed_stays_out_dynamic_walls)
+{
+    thrown_at_the_bed(SPH_BOUNDARY_DYNAMIC);
+}
+
+Test(solids, without_an_outline_the_same_particle_goes_through)
+{
+    /* the counter-test: the boundary particles alone do not stop it, so the
+     * test above checks the outline and not the wall's pressure */
+    sph_sim *sim = one_particle(0.5, 0.002, 3.0, -40.0, SPH_BOUNDARY_EXTRAPOLATED);
+    double x, z, u, w;
+    int k;
+    for (k = 0; k < 20; ++k)
+        cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
+    fluid_particle(sim, &x, &z, &u, &w);
+    cr_assert(z < -0.01, "z = %g", z);
+    sph_sim_free(sim);
+}
+
+Test(solids, a_particle_crossing_a_corner_ends_outside_both_solids)
+{
+    /* a step (a box on the bed) hit from above near its edge, moving down
+     * and to the right: whichever faces it crosses, it ends outside */
+    const double bx[4] = {-0.2, 1.2, 1.2, -0.2}, bz[4] = {-0.5, -0.5, 0.0, 0.0};
+    const double sx[4] = {0.6, 1.0, 1.0, 0.6}, sz[4] = {0.0, 0.0, 0.2, 0.2};
+    sph_sim *sim = one_particle(0.59, 0.205, 30.0, -30.0, SPH_BOUNDARY_EXTRAPOLATED);
+    double x, z, u, w;
+    int k;
+    cr_assert(sph_sim_add_solid(sim, 4, bx, bz, NULL) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_solid(sim, 4, sx, sz, NULL) == SPH_OK, "%s", sph_last_error());
+    for (k = 0; k < 30; ++k) {
+        cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
+        fluid_particle(sim, &x, &z, &u, &w);
+        cr_assert(z >= -0.01 && !(x > 0.61 && x < 0.99 && z < 0.19),
+                  "step %d: (%g, %g) is past a solid's first layer", k, x, z);
+    }
+    sph_sim_free(sim);
+}
+
+Test(solids, calm_water_is_unchanged_by_its_outlines, .timeout = 60 * TEST_TIMEOUT_SCALE)
+{
+    /* no particle of still water reaches a wall's surface: the run with the
+     * tank's outlines must equal the run without to the last bit */
+    sph_config cfg = sph_config_default();
+    sph_sim *a, *b;
+    sph_particles va, vb;
+    sph_stats st;
+    const double L = 40 * 0.02, D = 20 * 0.02, T = 4 * 0.02;
+    const double bx[4] = {-T, L + T, L + T, -T}, bz[4] = {-T, -T, 0.0, 0.0};
+    const double lx[4] = {-T, 0.0, 0.0, -T}, lz[4] = {-T, -T, 0.6, 0.6};
+    const double rx[4] = {L, L + T, L + T, L}, rz[4] = {-T, -T, 0.6, 0.6};
+    cfg.dx = 0.02;
+    a = make_tank(&cfg, L, D, 0.6);
+    b = make_tank(&cfg, L, D, 0.6);
+    cr_assert(a && b, "%s", sph_last_error());
+    cr_assert(sph_sim_add_solid(b, 4, bx, bz, NULL) == SPH_OK &&
+              sph_sim_add_solid(b, 4, lx, lz, NULL) == SPH_OK &&
+              sph_sim_add_solid(b, 4, rx, rz, NULL) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_run(a, 1e9, 150, NULL) == SPH_OK, "%s", sph_sim_last_error(a));
+    cr_assert(sph_sim_run(b, 1e9, 150, NULL) == SPH_OK, "%s", sph_sim_last_error(b));
+    sph_sim_stats(b, &st);
+    cr_assert(st.wall_returns == 0, "returns %ld", st.wall_returns);
+    sph_sim_particles(a, &va);
+    sph_sim_particles(b, &vb);
+    cr_assert(va.n == vb.n);
+    cr_assert(memcmp(va.x, vb.x, va.n * sizeof(double)) == 0 &&
+              memcmp(va.z, vb.z, va.n * sizeof(double)) == 0 &&
+              memcmp(va.rho, vb.rho, va.n * sizeof(double)) == 0, "the runs differ");
+    sph_sim_free(a);
+    sph_sim_free(b);
+}
+
+Test(solids, bad_outlines_are_refused)
+{
+    sph_sim *sim = one_particle(0.5, 0.1, 0.0, 0.0, SPH_BOUNDARY_EXTRAPOLATED);
+    const double x[3] = {0.0, 1.0, 2.0}, z[3] = {0.0, 0.0, 0.0};
+    const double xn[3] = {0.0, NAN, 1.0}, zn[3] = {0.0, 1.0, 0.0};
+    cr_assert(sph_sim_add_solid(sim, 2, x, z, NULL) == SPH_EINVAL);
+    cr_assert(strstr(sph_sim_last_error(sim), "at least 3"), "%s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_add_solid(sim, 3, x, z, NULL) == SPH_EINVAL);
+    cr_assert(strstr(sph_sim_last_error(sim), "zero area"), "%s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_add_solid(sim, 3, xn, zn, NULL) == SPH_EINVAL);
+    cr_assert(strstr(sph_sim_last_error(sim), "vertex 1"), "%s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_solid_count(sim) == 0, "nothing was added");
+    sph_sim_free(sim);
+}

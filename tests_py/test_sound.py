@@ -1,0 +1,90 @@
+"""coefsound="auto": the speed of sound follows from the fastest flow the
+scene is expected to make, so that it runs below Mach 0.1; the expected
+speeds are the formulas of sphtank.sound, checked here against them."""
+import json
+import math
+
+import pytest
+
+import sphtank as st
+
+G = 9.81
+
+
+def flume(**physics):
+    s = st.Scene(dx=0.05, depth=0.4)
+    s.tank(length=4.0, height=0.8)
+    s.piston(wave=st.RegularWave(0.05, 1.5))
+    s.fill()
+    return s.physics(**physics)
+
+
+def test_calm_waves_keep_the_floor_of_ten():
+    # orbital speed ~0.3 m/s is far below 0.1 sqrt(g d) x 10 = 2 m/s
+    b = flume().build()
+    assert b.config["coefsound"] == 10.0
+    assert "least" in b.sound["reason"] and "orbital" in b.sound["reason"]
+
+
+def test_a_dam_break_gets_its_front_speed_at_mach_0_1():
+    # a column a on a dry bed: front 2 sqrt(g a) = Mach 0.1 of c0 = coefsound
+    # sqrt(g a) with the scene's depth a: coefsound 20
+    s = st.Scene(dx=0.02, depth=0.3)
+    s.tank(length=1.2, height=0.6)
+    s.fluid_box(0.0, 0.0, 0.3, 0.3)
+    b = s.build()
+    assert b.config["coefsound"] == 20.0
+    assert "falls 0.3 m" in b.sound["reason"]
+
+
+def test_a_wave_on_a_beach_gets_its_breaking_crest():
+    s = flume()
+    s.solid([(2.0, 0.0), (4.0, 0.6), (4.0, 0.0)], name="beach")
+    b = s.build()
+    k = st.waves.wave_number(2 * math.pi / 1.5, 0.4)
+    jet = 1.5 * (2 * math.pi / 1.5) / k  # 1.5 x the celerity
+    assert "sloping face of solid 'beach'" in b.sound["reason"]
+    assert b.config["coefsound"] == pytest.approx(math.ceil(2 * jet / (0.1 * math.sqrt(G * 0.4))) / 2)
+    assert b.config["coefsound"] > 10.0
+
+
+def test_a_vertical_wall_is_not_a_beach():
+    s = flume()
+    s.solid([(3.5, 0.0), (3.5, 0.8), (4.0, 0.8), (4.0, 0.0)], name="wall")
+    assert flume().build().config["coefsound"] == s.build().config["coefsound"] == 10.0
+
+
+def test_a_dry_lee_below_the_crest_counts_the_fall():
+    # dike crest 0.1 m above the level, the lee falls to the bed: the water
+    # that overtops can drop from the wave's crest to the bed behind
+    s = st.Scene(dx=0.02, depth=0.3)
+    s.tank(length=3.0, height=0.7)
+    s.piston(wave=st.RegularWave(0.1, 1.5))
+    s.solid([(1.8, 0.0), (2.4, 0.4), (2.6, 0.4), (2.8, 0.0)], name="dike")
+    s.fill(x1=2.4)
+    b = s.build()
+    assert "onto dry ground" in b.sound["reason"]
+    drop = float(b.sound["reason"].split("falls ")[1].split(" m")[0])
+    assert drop == pytest.approx(0.3 + 0.1, abs=0.03)  # level + H - bed (ground near x1)
+    assert b.config["coefsound"] == pytest.approx(
+        math.ceil(2 * 2 * math.sqrt(G * drop) / (0.1 * math.sqrt(G * 0.3))) / 2, abs=0.5)
+
+
+def test_a_number_is_kept_and_a_bad_value_refused():
+    b = flume(coefsound=12.5).build()
+    assert b.config["coefsound"] == 12.5 and b.sound["reason"] == "set by the scene"
+    with pytest.raises(ValueError, match="coefsound 'fast' must be a number"):
+        flume(coefsound="fast")
+
+
+def test_run_json_reports_the_choice(tmp_path):
+    s = st.Scene(dx=0.05, depth=0.2)
+    s.tank(length=0.6, height=0.4)
+    s.fill()
+    st.run(s, str(tmp_path), 0.01, progress=False)
+    with open(tmp_path / "run.json") as fh:
+        info = json.load(fh)
+    sos = info["speed_of_sound"]
+    assert sos["coefsound"] == 10.0 == info["config"]["coefsound"]
+    assert sos["c0_m_per_s"] == pytest.approx(10.0 * math.sqrt(G * 0.2))
+    assert "still water" in sos["reason"]
