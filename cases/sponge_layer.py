@@ -18,7 +18,9 @@ class SpongeLayer(Case):
     description = "3 m damping zone vs none: reflection coefficient (Mansard & Funke)"
     # H/dx 2.25: the same Kr as dx = 0.025 m (README) at a third of the cost
     coarse_dx = 0.04
-    variants = ("with_zone", "without_zone")
+    # literal_zone: the paper's Eq. 27 factor once per step instead of as a
+    # rate (docs/numerics.md section 4)
+    variants = ("with_zone", "without_zone", "literal_zone")
     # the reflected wave is back at the last gauge when the wave has gone
     # to the wall and back; analyse four periods after that
     window_start = arrival(2 * LENGTH - GAUGES[-1], WAVE, DEPTH)
@@ -31,7 +33,8 @@ class SpongeLayer(Case):
 
     def scene(self, dx, variant, paper):
         s = flume(dx, DEPTH, LENGTH, WAVE, f"{self.name}/{variant}", absorbing=True,
-                  zone=ZONE if variant == "with_zone" else None)
+                  zone=None if variant == "without_zone" else ZONE,
+                  tau=0.0 if variant == "literal_zone" else None)
         for x in GAUGES:
             s.gauge(x)
         return s

@@ -15,8 +15,8 @@ double sph_damping_factor(const sph_damping_zone *zn, double x, double dt)
         return 1.0;
     if (s >= len)
         return 0.0;
-    f = exp(-zn->alpha * (len - s));
-    return pow(1.0 - f, dt / zn->tau);
+    f = exp(-zn->alpha * (len - s));          /* paper Eq. 27 */
+    return zn->tau > 0.0 ? pow(1.0 - f, dt / zn->tau) : 1.0 - f;
 }
 
 sph_status sph_damping_add(sph_sim *s, const sph_damping_zone *zn)
@@ -34,8 +34,9 @@ sph_status sph_damping_add(sph_sim *s, const sph_damping_zone *zn)
                         zn->x_start, zn->x_end);
     if (!(isfinite(zn->alpha) && zn->alpha >= 0.0))
         return sph_fail(s, SPH_EINVAL, "damping zone alpha %g must be >= 0", zn->alpha);
-    if (!(isfinite(zn->tau) && zn->tau > 0.0))
-        return sph_fail(s, SPH_EINVAL, "damping zone tau %g must be > 0 s", zn->tau);
+    if (!(isfinite(zn->tau) && zn->tau >= 0.0))
+        return sph_fail(s, SPH_EINVAL,
+                        "damping zone tau %g must be >= 0 s (0: once per step)", zn->tau);
     s->zones[s->nzones++] = *zn;
     return SPH_OK;
 }

@@ -20,6 +20,18 @@ Test(damping, factor_profile_and_limits)
     }
 }
 
+Test(damping, tau_zero_is_the_papers_factor_once_per_step)
+{
+    const sph_damping_zone zn = {7.0, 10.0, 2.0, 0.0};
+    double s;
+    for (s = 0.0; s < 3.0; s += 0.2371) {
+        const double paper = 1.0 - exp(-2.0 * (3.0 - s));
+        /* whatever the step's length (7 + s - 7 rounds s: 1e-14) */
+        cr_assert(fabs(sph_damping_factor(&zn, 7.0 + s, 1e-4) - paper) < 1e-14, "s = %g", s);
+        cr_assert(fabs(sph_damping_factor(&zn, 7.0 + s, 1e-6) - paper) < 1e-14, "s = %g", s);
+    }
+}
+
 Test(damping, independent_of_time_step_and_direction)
 {
     const sph_damping_zone fwd = {2.0, 5.0, 2.0, 0.1}, back = {2.0, -1.0, 2.0, 0.1};
@@ -86,9 +98,9 @@ Test(damping, slows_fluid_in_zone_only_and_bad_zones)
         else
             cr_assert(v.u[i] < 1e-3, "slowed in the zone (%g)", v.u[i]);
     }
-    zn.tau = 0.0;
-    cr_assert(sph_damping_add(sim, &zn) == SPH_EINVAL, "tau 0");
-    cr_assert(strstr(sph_last_error(), "tau 0") != NULL, "%s", sph_last_error());
+    zn.tau = -0.1;
+    cr_assert(sph_damping_add(sim, &zn) == SPH_EINVAL, "tau < 0");
+    cr_assert(strstr(sph_last_error(), "tau -0.1") != NULL, "%s", sph_last_error());
     zn.tau = 0.1;
     zn.x_end = zn.x_start;
     cr_assert(sph_damping_add(sim, &zn) == SPH_EINVAL, "zero length");

@@ -6,7 +6,8 @@
  * profile as a rate: after a step of length dt the factor is
  *   [1 - exp(-alpha (L - s))]^(dt / tau),
  * which equals the paper's formula when tau = dt and makes the absorption
- * independent of the time step otherwise. */
+ * independent of the time step otherwise. tau = 0 applies the paper's
+ * factor literally, once per step whatever its length. */
 #ifndef SPH_DAMPING_H
 #define SPH_DAMPING_H
 
@@ -19,7 +20,7 @@ typedef struct sph_damping_zone {
     double x_start; /* where damping starts [m] */
     double x_end;   /* where the velocity is brought to zero [m]; may be < x_start */
     double alpha;   /* profile coefficient [1/m] (paper: 2.0) */
-    double tau;     /* relaxation time [s] (the paper's per-step form: tau = dt) */
+    double tau;     /* relaxation time [s]; 0 for the paper's per-step form */
 } sph_damping_zone;
 
 /* Adds a zone (at most 8). */

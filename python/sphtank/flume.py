@@ -19,7 +19,7 @@ def flume(dx, depth, length, wave, name, absorbing=False, gain="exact", height=N
     s.piston(wave=wave, absorbing=absorbing, gain=gain)
     s.fill()
     if zone:
-        s.damping_zone(length - zone, length, **({"tau": tau} if tau else {}))
+        s.damping_zone(length - zone, length, **({} if tau is None else {"tau": tau}))
     return s
 
 
