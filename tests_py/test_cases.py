@@ -155,13 +155,12 @@ def test_absorbing_paddle_keeps_antinodes_steady(tmp_path_factory):
 def test_general_paddle_lets_the_standing_wave_grow(tmp_path_factory):
     # the general paddle's resonant standing wave grows to 2.6 times 2H: its
     # troughs nearly bare the bed at the antinodes and the collapsing crests
-    # drive particles through the extrapolated bed (measured 80 of 1100 by
-    # the end at dx 0.04 m; excluded and reported, README "Limits"), at Mach
-    # 0.28. A scalar build of the pair loop, whose sums round differently,
-    # gave 53 and Mach 0.23 (at dx 0.025 m: 164 and 346 of 2952, Mach 0.30
-    # and 0.47; docs/numerics.md section 9: a chaotic breaker). The bounds
-    # catch a blow-up (Mach > 1, most of the fluid lost).
-    g = absorbing_variant("general", tmp_path_factory, max_excluded=0.15, max_mach=0.6)
+    # throw particles at the bed. Without the solids' outlines 80 of 1100
+    # went through it by the end (docs/numerics.md section 13); with them
+    # none does, and the 3 measured losses are water that splashes over the
+    # paddle's top and runs off the end of the bed behind it. The bounds
+    # catch a blow-up (Mach > 1) or a leak (a few per cent of the fluid).
+    g = absorbing_variant("general", tmp_path_factory, max_excluded=0.01, max_mach=0.6)
     # measured +83% (scalar build +108%) from the first to the last three
     # periods; the absorbing paddle's test bounds its own growth by 10%
     assert g["antinode1_growth"] > 0.3
@@ -203,6 +202,21 @@ def test_seawall_runs_with_sps(seawall):
     assert 0.5 * 0.16 < m["WG2_height_m"] < 2.0 * 0.16
     assert abs(m["WG2_period_s"] / 2.0 - 1) < 0.05
     assert m["overtopping_volume_m3_per_m"] >= 0.0
+
+
+def test_wall_force_follows_linear_standing_wave_theory(tmp_path_factory):
+    out, _ = run_case("wall_force", tmp_path_factory)
+    m = common_files(out)["metrics"]
+    assert m["force_periods"] >= 6
+    # the target: the load's amplitude within 10% of rho g H tanh(kd)/k at
+    # the default resolution (measured +8.6% at H/dx 2.5)
+    assert abs(m["force_amplitude_error"]) < 0.10
+    # Sainflou's crest force: measured -6.7%; 15% for a formula that is
+    # itself an approximation (second order in H/L)
+    assert abs(m["crest_force_error_vs_sainflou"]) < 0.15
+    # the transducers on the face: +11%, +8.6%, +4.2% from the bed up; 15%
+    for z in ("0.05", "0.15", "0.25"):
+        assert abs(m[f"pressure_z{z}_amplitude_error"]) < 0.15, z
 
 
 @pytest.mark.parametrize("paper", [False, True])
