@@ -13,8 +13,12 @@ The default keeps `make study` under an hour on 2 cores: resolutions H/dx
 steps), so the issue's H/dx 5 to 15 (the third command) takes about nine
 hours: H/dx 5 took 580 s, H/dx 15 alone would take 27 times that.
 
-Writes bench/results/accuracy_cost.json, accuracy_cost.md and
-accuracy_cost.png (error against wall time)."""
+Every run is a point of a sweep (sphtank.sweep) of the case in
+bench/study_case.py, one worker at a time so that the wall times are clean;
+--runs DIR keeps the runs' folders (a study started again in the same DIR
+skips the points it finished), --workers N spreads them (wall times then
+include the sharing). Writes bench/results/accuracy_cost.json,
+accuracy_cost.md and accuracy_cost.png (error against wall time)."""
 import argparse
 import json
 import math
@@ -26,9 +30,11 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results")
 
-DEPTH, HEIGHT, PERIOD = 0.45, 0.067, 1.2
-BASELINE = {"kernel": "wendland", "coefh": 1.4, "viscosity": "laminar", "sps": True,
-            "delta": 0.0, "filter": "mls", "dt": "cfl", "cfl": 0.15, "coefsound": 10.0}
+sys.path.insert(0, HERE)
+# the study's flume, also used by flume_decay.py
+from study_case import BASELINE, DEPTH, HEIGHT, PERIOD, flume  # noqa: E402,F401
+
+STUDY_CASE = os.path.join(HERE, "study_case.py")
 OPTIONS = [  # one change at a time around the baseline
     ("h = 1.41 dx (coefh 1.0)", {"coefh": 1.0}),
     ("CFL 0.2", {"cfl": 0.2}),
@@ -57,57 +63,34 @@ def parse_options(items):
     return out
 
 
-def flume(dx, options, length, zone):
-    import sphtank as st
-    s = st.Scene(dx=dx, depth=DEPTH, name="study")
-    s.tank(length=length, height=0.8)
-    s.piston(wave=st.RegularWave(HEIGHT, PERIOD), absorbing=True)
-    s.fill()
-    s.damping_zone(length - zone, length)
-    s.physics(**dict(BASELINE, **options))
-    return s
-
-
-def measure(dx, options, quick=False):
-    import sphtank as st
-    from sphtank import analysis, waves
-    from sphtank.flume import arrival
-    lam = 2 * math.pi / waves.wave_number(2 * math.pi / PERIOD, DEPTH)
-    x1, x3 = lam, 3 * lam
-    mf = (x3 - 1.0, x3 - 0.8, x3 - 0.5)  # x12 ~ L/10, x13 ~ L/4
-    length, zone = (x3 + 0.5 + lam, lam) if not quick else (1.5 * lam, 0.5 * lam)
-    if quick:
-        x1 = x3 = 0.5 * lam
-        mf = (0.3 * lam, 0.4 * lam, 0.55 * lam)
-    scene = flume(dx, options, length, zone)
-    for x in sorted({x1, x3, *mf}):
-        scene.gauge(x)
-    t_end = arrival(x3, st.RegularWave(HEIGHT, PERIOD), DEPTH) + (3.2 if not quick else 1.0) * PERIOD
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        r = st.run(scene, tmp, t_end, gauge_every=PERIOD / 40, progress=False)
-        wall = time.perf_counter() - t0
-    wave = st.RegularWave(HEIGHT, PERIOD)
-    out = {"dx_m": scene.dx, "H_over_dx": HEIGHT / scene.dx, "particles": r.info["particles"]["total"],
-           "wall_s": wall, "ns_per_particle_step": r.info["ns_per_particle_step_wall"],
-           "steps": r.info["steps"]}
-    for label, x in (("1L", x1), ("3L", x3)):
-        zc = analysis.zero_crossing(r.t, r.column(f"eta_x{x:.2f}"), t0=arrival(x, wave, DEPTH))
-        out[f"height_error_{label}"] = zc["height"] / HEIGHT - 1.0
-        out[f"period_error_{label}"] = zc["period"] / PERIOD - 1.0
-    try:
-        recs = [r.column(f"eta_x{x:.2f}") for x in mf]
-        out["kr"] = analysis.reflection_mansard_funke(r.t, recs, mf, DEPTH, PERIOD,
-                                                      t0=arrival(x3, wave, DEPTH))["kr"]
-    except ValueError:
-        out["kr"] = float("nan")
-    return out
+def measure(runs, out, threads, workers):
+    """Runs the study's points ((label, group, H/dx, options) tuples) as a
+    sweep into out; returns one row per run (status "failed ..." for a run
+    that stopped, e.g. every particle lost)."""
+    from sphtank.sweep import sweep
+    pts = [dict({"hdx": hdx}, **opts) for _, _, hdx, opts in runs]
+    rows = sweep(STUDY_CASE, pts, out, workers=workers, threads=threads, progress=False)
+    out_rows = []
+    for (label, group, hdx, opts), r in zip(runs, rows):
+        row = {k: r.get(k) for k in ("dx_m", "H_over_dx", "particles", "steps", "wall_s")}
+        # run.json holds a metric that could not be computed as null
+        for k in ("height_error_1L", "height_error_3L", "period_error_1L", "period_error_3L",
+                  "kr"):
+            row[k] = float("nan") if r.get(k) is None else r[k]
+        row["ns_per_particle_step"] = r.get("ns_per_particle_step_wall")
+        if not r["status"].startswith("done"):
+            row.update(H_over_dx=hdx, particles=0, steps=0, status=r["status"],
+                       **{k: float("nan") for k in ("height_error_1L", "height_error_3L",
+                                                    "period_error_3L", "kr")})
+        row.update(label=label, group=group, options=opts)
+        out_rows.append(row)
+    return out_rows
 
 
 def blew_up(r):
     """A run whose gauges went NaN: kept in the table, left out of the plot."""
     errs = (r["height_error_1L"], r["height_error_3L"], r["period_error_3L"])
-    return not all(math.isfinite(e) for e in errs)
+    return not all(e is not None and math.isfinite(e) for e in errs)
 
 
 def plot(rows, path):
@@ -144,10 +127,12 @@ def table(rows, machine=None):
         else:
             errs = (r["height_error_1L"], r["height_error_3L"], r["period_error_3L"])
             cells = " | ".join(f"{e:+.1%}" for e in errs) + f" | {r['kr']:.3f}"
+        ns = r["ns_per_particle_step"]
         lines.append(f"| {r['label']} | {r['H_over_dx']:.1f} | {r['particles']} | {r['steps']} "
-                     f"| {r['wall_s']:.0f} | {r['ns_per_particle_step']:.0f} | {cells} |")
+                     f"| {r['wall_s']:.0f} | {'' if ns is None else f'{ns:.0f}'} | {cells} |")
     for tol in (0.05, 0.02):
-        ok = [r for r in rows if abs(r["height_error_3L"]) < tol and abs(r["height_error_1L"]) < tol]
+        ok = [r for r in rows if not blew_up(r) and abs(r["height_error_3L"]) < tol and
+              abs(r["height_error_1L"]) < tol]
         best = min(ok, key=lambda r: r["wall_s"]) if ok else None
         lines.append("")
         lines.append(f"Cheapest setting with the wave-height error below {tol:.0%} at one and at "
@@ -169,20 +154,23 @@ def main(argv=None):
                          "accuracy_cost.json (replacing rows of the same label)")
     ap.add_argument("--replot", action="store_true",
                     help="only redraw the table and plot from accuracy_cost.json")
+    ap.add_argument("--runs", metavar="DIR",
+                    help="keep the runs' folders here (default: a temporary folder)")
+    ap.add_argument("--workers", type=int, default=1,
+                    help="runs at a time (default 1: clean wall times)")
     args = ap.parse_args(argv)
     if args.replot:
         with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
             saved = json.load(fh)
         write(saved["rows"], saved.get("machine"))
         return 0
-    import sphtank as st
     from bench import machine
-    st.set_threads(1 if args.quick else args.threads)  # quick: a smoke test beside other tests
-    here = dict(machine(), threads=1 if args.quick else args.threads)
+    threads = 1 if args.quick else args.threads  # quick: a smoke test beside other tests
+    here = dict(machine(), threads=threads)
     rows = []
     res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
     if args.quick:
-        runs = [("quick", "resolution", HEIGHT / 0.05, {})]
+        runs = [("quick", "resolution", HEIGHT / 0.05, {"quick": 1})]
     elif args.add:
         with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
             saved = json.load(fh)
@@ -198,18 +186,29 @@ def main(argv=None):
         runs = [r for r in res if r[2] <= args.baseline]
         runs += [(name, "option", args.baseline, opts) for name, opts in OPTIONS]
         runs += [r for r in res if r[2] > args.baseline]
-    for label, group, hdx, opts in runs:
-        r = measure(HEIGHT / hdx, opts, quick=args.quick)
-        r.update(label=label, group=group, options=opts)
-        rows.append(r)
-        print(f"{label:28s} H/dx {r['H_over_dx']:5.1f} {r['particles']:7d} particles "
-              f"{r['wall_s']:7.0f} s  height {r['height_error_1L']:+.3f} / {r['height_error_3L']:+.3f} "
-              f"Kr {r['kr']:.3f}", flush=True)
-        if not args.quick:  # an interrupted study keeps what it measured
-            write(rows, here)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = args.runs or tmp
+        # one worker: a sweep per run, so that an interrupted study keeps what
+        # it measured; more: one sweep over them all
+        batches = [[run] for run in runs] if args.workers == 1 else [runs]
+        for batch in batches:
+            found = measure(batch, os.path.join(out, _slug(batch[0][0]) if len(batch) == 1
+                                                else "all"), threads, args.workers)
+            rows.extend(found)
+            for r in found:
+                print(f"{r['label']:28s} H/dx {r['H_over_dx']:5.1f} {r['particles']:7d} "
+                      f"particles {r['wall_s']:7.0f} s  height {r['height_error_1L']:+.3f} / "
+                      f"{r['height_error_3L']:+.3f} Kr {r['kr']:.3f} {r.get('status', '')}",
+                      flush=True)
+            if not args.quick:
+                write(rows, here)
     if args.quick:
         print(table(rows, here))
     return 0
+
+
+def _slug(label):
+    return "".join(c if c.isalnum() or c in ".-" else "_" for c in label)
 
 
 def write(rows, machine):

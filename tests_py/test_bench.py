@@ -21,7 +21,9 @@ def test_accuracy_study_quick():
     r = subprocess.run([sys.executable, "bench/accuracy_cost.py", "--quick"], cwd=ROOT,
                        capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     assert r.returncode == 0, r.stderr
-    assert "Cheapest setting" in r.stdout
+    # its one run went through the sweep and was measured
+    assert "Cheapest setting" in r.stdout and "| quick |" in r.stdout
+    assert "blew up" not in r.stdout
 
 
 @pytest.mark.parametrize("args, expected", [

@@ -66,6 +66,56 @@ def test_a_bad_name_is_refused_before_anything_runs(tmp_path):
     assert not os.path.exists(tmp_path / "sw" / "sweep.csv")
 
 
+def test_variants_and_a_list_of_points_run_through_the_sweep(tmp_path):
+    import sphtank as st
+    out = str(tmp_path / "sw")
+    # a case's variants are a sweep over the name `variant`; a family that is
+    # not a product is a list of points (the accuracy-cost study is one)
+    rows = st.sweep("sponge_layer", [{"variant": "with_zone"}, {"variant": "without_zone"},
+                                     {"variant": "with_zone", "cfl": 0.1}], out, workers=2,
+                    options={"--dx": "0.08", "--t-end": "1.0"}, progress=False)
+    assert [r["status"] for r in rows] == ["done"] * 3
+    assert [r["variant"] for r in rows] == ["with_zone", "without_zone", "with_zone"]
+    for r, d in zip(rows, sorted(x for x in os.listdir(out) if x.startswith("point_"))):
+        with open(os.path.join(out, d, r["variant"], "run.json")) as fh:
+            info = json.load(fh)
+        assert info["variant"] == r["variant"]
+    assert info["config"]["cfl"] == 0.1
+    assert [x["status"] for x in table(out)] == ["done"] * 3
+    # run again: all three are kept
+    again = st.sweep("sponge_layer", [{"variant": "with_zone"}, {"variant": "without_zone"},
+                                      {"variant": "with_zone", "cfl": 0.1}], out, workers=1,
+                     options={"--dx": "0.08", "--t-end": "1.0"}, progress=False)
+    assert [r["status"] for r in again] == ["done (kept)"] * 3
+    with pytest.raises(ValueError, match="no variant 'wavy'"):
+        st.sweep("sponge_layer", [{"variant": "wavy"}], out)
+
+
+@pytest.mark.parametrize("kind, directive", [("slurm", "#SBATCH -p debug"),
+                                             ("pbs", "#PBS -q debug")])
+def test_batch_clusters_book_the_points_threads(kind, directive):
+    pytest.importorskip("dask_jobqueue")
+    from sphtank.sweep import jobqueue_cluster
+    cluster = jobqueue_cluster(kind, "queue=debug,walltime=01:00:00,memory=2GB", threads=3)
+    try:
+        script = cluster.job_script()
+    finally:
+        cluster.close()
+    assert directive in script
+    # one point at a time per job, with its threads' cores booked
+    assert "--nthreads 1" in script
+    assert ("--cpus-per-task=3" in script) if kind == "slurm" else ("ncpus=3" in script)
+    with pytest.raises(ValueError, match="'walltime' must be key=value"):
+        jobqueue_cluster(kind, "walltime", threads=1)
+    with pytest.raises(ValueError, match="--pbs 'colour=red'"):
+        jobqueue_cluster("pbs", "colour=red")
+
+
+def test_only_one_cluster_is_given(tmp_path):
+    r = sweep("--set", "H=0.05", "--slurm", "queue=x", "--pbs", "--out", str(tmp_path / "sw"))
+    assert r.returncode == 2 and "one of --scheduler, --slurm, --pbs" in r.stderr
+
+
 def test_a_killed_worker_loses_no_point(tmp_path):
     sched = str(tmp_path / "scheduler.json")
     bindir = os.path.dirname(sys.executable)

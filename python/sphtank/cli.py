@@ -7,7 +7,8 @@
                              [--checkpoint-every SECONDS]
     sphtank cases
     sphtank sweep CASE --set NAME=VALUES [--set ...] [--out DIR] [--workers N]
-                  [--scheduler ADDRESS] [--threads N] [--dx DX] [--t-end T]
+                  [--scheduler ADDRESS | --slurm [K=V,...] | --pbs [K=V,...]]
+                  [--threads N] [--dx DX] [--t-end T]
     sphtank analyse DIR
     sphtank preview CASE [--out DIR] [--dx DX] [--paper] [--variant V]
     sphtank --version
@@ -157,14 +158,28 @@ def _sweep(args):
         options = {k: v for k, v in options.items() if v is not None}
         if args.paper:
             options["--paper"] = True
-        client = None
+        client = cluster = None
+        batch = [k for k in ("slurm", "pbs") if getattr(args, k) is not None]
+        if len(batch) + bool(args.scheduler) > 1:
+            raise ValueError("give one of --scheduler, --slurm, --pbs")
         if args.scheduler:
             from distributed import Client
             client = Client(args.scheduler, timeout=30)
+        elif batch:
+            from distributed import Client
+            from .sweep import jobqueue_cluster, points
+            cluster = jobqueue_cluster(batch[0], getattr(args, batch[0]), args.threads)
+            cluster.scale(jobs=args.workers or len(points(grid)))
+            client = Client(cluster)
         name = os.path.splitext(os.path.basename(args.case))[0]
         out = args.out or os.path.join("out", f"sweep_{name}")
-        rows = sweep(args.case, grid, out, client=client, workers=args.workers,
-                           threads=args.threads, options=options)
+        try:
+            rows = sweep(args.case, grid, out, client=client, workers=args.workers,
+                         threads=args.threads, options=options)
+        finally:
+            if cluster is not None:
+                client.close()
+                cluster.close()
     except (ValueError, OSError, SphError, ImportError) as e:
         print(f"sphtank: error: {e}", file=sys.stderr)
         return 2
@@ -249,6 +264,12 @@ def _main(argv=None):
     sw.add_argument("--out", help="output folder (default out/sweep_CASE)")
     sw.add_argument("--workers", type=int, help="local dask workers (default: cores / threads)")
     sw.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler")
+    sw.add_argument("--slurm", nargs="?", const="", metavar="KEY=VALUE,...",
+                    help="batch jobs on Slurm (dask-jobqueue), one worker each, --workers "
+                         "of them (default one per point): queue=, account=, walltime=, "
+                         "memory=, ...")
+    sw.add_argument("--pbs", nargs="?", const="", metavar="KEY=VALUE,...",
+                    help="the same on PBS")
     sw.add_argument("--threads", type=int, default=1, help="OpenMP threads per point")
     sw.add_argument("--dx", type=_positive_dx, help="particle spacing [m] of every point")
     sw.add_argument("--t-end", type=_positive_float("--t-end"), help="simulated time [s]")

@@ -1,7 +1,10 @@
 """Sweeps: a case run over a grid of parameters, each point a separate
 `sphtank run` in its own folder and its own process, spread over the workers
 of a dask.distributed cluster (a local one by default, or an existing
-scheduler, which is how a workstation pool or a batch cluster joins in).
+scheduler, which is how a workstation pool joins in, or batch jobs on Slurm
+or PBS through dask-jobqueue). A point sets case parameters and physics
+options (`--set NAME=VALUE` of `sphtank run`) or, with the name `variant`,
+runs one of the case's variants.
 
 A sweep is resumable: a point whose folder holds a finished run.json with the
 same settings is skipped, a point with a checkpoint is resumed from it, and a
@@ -46,6 +49,35 @@ def points(grid):
     return [dict(zip(names, combo)) for combo in itertools.product(*(grid[n] for n in names))]
 
 
+def jobqueue_cluster(kind, spec="", threads=1):
+    """A Slurm or PBS cluster (dask-jobqueue), not yet scaled: each batch job
+    is one worker that runs one point at a time and books `threads` cores for
+    it. spec is "key=value,..." of SLURMCluster / PBSCluster arguments (queue,
+    account, walltime, memory (default 4GB), job_extra_directives, ...)."""
+    try:
+        import dask_jobqueue
+    except ImportError:
+        raise ImportError(f"--{kind} needs dask-jobqueue: pip install dask-jobqueue") from None
+    kw = {}
+    for item in filter(None, (spec or "").split(",")):
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ValueError(f"--{kind} {spec!r}: {item!r} must be key=value")
+        kw[key.strip()] = value.strip()
+    memory = kw.pop("memory", "4GB")
+    kw.setdefault("scheduler_options", {"dashboard_address": ":0"})  # any free port
+    try:
+        if kind == "slurm":
+            return dask_jobqueue.SLURMCluster(cores=1, processes=1, memory=memory,
+                                              job_cpu=threads, **kw)
+        if kind == "pbs":
+            kw.setdefault("resource_spec", f"select=1:ncpus={threads}:mem={memory}")
+            return dask_jobqueue.PBSCluster(cores=1, processes=1, memory=memory, **kw)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"--{kind} {spec!r}: {str(e).splitlines()[0]}") from None
+    raise ValueError(f"batch system {kind!r} must be 'slurm' or 'pbs'")
+
+
 def _folder(i, point):
     tag = "_".join(f"{k}{v:g}" if isinstance(v, float) else f"{k}{v}"
                    for k, v in point.items())
@@ -67,23 +99,30 @@ def _die_with_parent():
 def run_point(case, out_dir, point, options, threads):
     """One point as its own `sphtank run` (or `--resume`); returns its row.
     Runs on a dask worker, or anywhere."""
-    summary = os.path.join(out_dir, "run.json")
+    variant = point.get("variant")
+    settings = {k: v for k, v in point.items() if k != "variant"}
+    # a variant's own summary (its metrics) is in its folder
+    summary = os.path.join(out_dir, *([str(variant)] if variant else []), "run.json")
     start = time.perf_counter()
     if os.path.exists(summary):
         try:
             with open(summary) as fh:
                 done = json.load(fh)
-            if done.get("settings") == point:  # finished before: kept
+            if done.get("settings") == settings:  # finished before: kept
                 return _row(point, "done (kept)", done, 0.0)
         except (OSError, ValueError):
             pass
     cmd = [sys.executable, "-m", "sphtank", "run"]
-    if os.path.exists(os.path.join(out_dir, "checkpoint.h5")) and not os.path.exists(summary):
-        cmd += ["--resume", out_dir]  # an interrupted point goes on where it stopped
+    run_dir = os.path.dirname(summary)
+    if os.path.exists(os.path.join(run_dir, "checkpoint.h5")) and not os.path.exists(summary):
+        cmd += ["--resume", run_dir]  # an interrupted point goes on where it stopped
         if "--checkpoint-every" in options:
             cmd += ["--checkpoint-every", str(options["--checkpoint-every"])]
     else:
-        cmd += [case, "--out", out_dir] + [f"--set={k}={v}" for k, v in point.items()]
+        cmd += [case, "--out", out_dir] + [f"--set={k}={v}" for k, v in point.items()
+                                           if k != "variant"]
+        if "variant" in point:
+            cmd += ["--variant", str(point["variant"])]
         for flag, value in options.items():
             cmd += [flag] if value is True else [flag, str(value)]
     cmd += ["--threads", str(threads), "--quiet"]
@@ -111,19 +150,25 @@ def _row(point, status, summary, wall):
 
 def sweep(case, grid, out, client=None, workers=None, threads=1, options=None,
           progress=True):
-    """Runs case over grid ({name: [values]}) into out/point_NNN_.../ and
-    returns the table (a list of dicts, one per point, in grid order).
-    client: a dask.distributed Client (None: a local cluster of `workers`
-    processes, default the cores / threads); options: flags given to every
-    `sphtank run` ({"--dx": 0.05, "--t-end": 2.0, ...})."""
+    """Runs case over grid ({name: [values]}: every combination; or a list of
+    points, {name: value} dicts, for a family that is not a product) into
+    out/point_NNN_.../ and returns the table (a list of dicts, one per point,
+    in order). client: a dask.distributed Client (None: a local cluster of
+    `workers` processes, default the cores / threads); options: flags given
+    to every `sphtank run` ({"--dx": 0.05, "--t-end": 2.0, ...})."""
     from distributed import Client, LocalCluster, as_completed
     from .cli import load_case
     c = load_case(case)
-    pts = points(grid)
+    pts = [dict(p) for p in grid] if isinstance(grid, (list, tuple)) else points(grid)
+    names = list(grid) if isinstance(grid, dict) else \
+        list(dict.fromkeys(k for p in pts for k in p))
     if not pts:
         raise ValueError("the grid is empty")
     for p in pts:  # every name must be the case's: before anything runs
-        c.configure(**p)
+        if "variant" in p and str(p["variant"]) not in (c.variants or ()):
+            raise ValueError(f"{c.name} has no variant {p['variant']!r}; variants: "
+                             f"{', '.join(c.variants or ()) or 'none'}")
+        c.configure(**{k: v for k, v in p.items() if k != "variant"})
     os.makedirs(out, exist_ok=True)
     options = dict(options or {})
     own = client is None
@@ -132,7 +177,8 @@ def sweep(case, grid, out, client=None, workers=None, threads=1, options=None,
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)
-    info = {"case": case, "grid": grid, "options": options, "threads_per_point": threads,
+    info = {"case": case, "grid": grid if isinstance(grid, dict) else pts,
+            "options": options, "threads_per_point": threads,
             "command": sys.argv, "points": len(pts)}
     from ._lib import version
     info["versions"] = {"sphtank": version(), "python": sys.version.split()[0]}
@@ -156,12 +202,12 @@ def sweep(case, grid, out, client=None, workers=None, threads=1, options=None,
                 print(f"sweep {case}: {done}/{len(pts)} points finished"
                       f"{f' ({failed} failed)' if failed else ''}", file=sys.stderr,
                       flush=True)
-            _write(out, rows, list(grid))
+            _write(out, rows, names)
     finally:
         if own:
             client.close()
             cluster.close()
-    _plot(out, rows, list(grid))
+    _plot(out, rows, names)
     return rows
 
 
@@ -190,14 +236,15 @@ def _plot(out, rows, names):
         return
     x = names[0]
     fig, ax = figure(len(metrics), 1, height=2.2, width=7.0)
-    groups = sorted({tuple(r[n] for n in names[1:]) for r in ok}, key=str)
+    groups = sorted({tuple(r.get(n) for n in names[1:]) for r in ok}, key=str)
     for a, m in zip(ax[:, 0], metrics):
         for g in groups:
-            sel = sorted((r for r in ok if tuple(r[n] for n in names[1:]) == g),
-                         key=lambda r: r[x])
+            sel = sorted((r for r in ok if tuple(r.get(n) for n in names[1:]) == g),
+                         key=lambda r: str(r.get(x)))
             vals = [r.get(m, math.nan) for r in sel]
             label = ", ".join(f"{n} = {v}" for n, v in zip(names[1:], g)) or None
-            a.plot([r[x] for r in sel], vals, "o-", label=label)
+            a.plot([str(r.get(x)) if isinstance(r.get(x), str) or r.get(x) is None
+                    else r[x] for r in sel], vals, "o-", label=label)
         a.set_ylabel(m, fontsize=7)
         if len(groups) > 1:
             a.legend(fontsize=6)
