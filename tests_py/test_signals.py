@@ -130,3 +130,45 @@ def test_signals_need_a_piston():
         Paddle("flap", 0.0, 0.0, 0.8, DEPTH, wave=st.IrregularWave(0.05, 1.4))
     with pytest.raises(ValueError, match="needs a target elevation"):
         Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.SolitaryWave(0.05), absorbing=True)
+
+
+def test_focused_wave_focuses_in_linear_theory():
+    w = st.FocusedWave(0.03, 1.0, x_focus=2.0, t_focus=6.0).setup(0.3, waves.G)
+    k = w.kh / w.depth
+
+    def eta(x, t):  # every component carried from the paddle to x by its own k
+        return np.cos(np.outer(t, w.omega) - k * x + w.phase) @ w.amp
+    t = np.arange(0.0, 12.0, 0.005)
+    at_focus = eta(2.0, t)
+    assert t[np.argmax(at_focus)] == pytest.approx(6.0, abs=0.005)
+    assert at_focus.max() == pytest.approx(0.03, rel=1e-9)  # the amplitudes add up to a
+    # a metre earlier the group is still spread out (0.84 a there)
+    assert eta(1.0, t).max() < 0.9 * 0.03
+    # the paddle starts nearly at rest: the crests are far from lined up at t = 0
+    assert abs(w.displacement(np.array([0.0]))[0]) < 0.1 * w.max_stroke()
+
+
+def test_focused_wave_in_the_flume_crests_at_its_focus(tmp_path):
+    fw = st.FocusedWave(0.03, 1.0, x_focus=2.0, t_focus=6.0)
+    s = st.Scene(dx=0.025, depth=0.3, name="focus")
+    s.tank(length=4.0, height=0.6)
+    s.piston(wave=fw)
+    s.fill()
+    s.damping_zone(2.8, 4.0)
+    s.gauge(2.0)
+    r = st.run(s, str(tmp_path), 7.0, progress=False, gauge_every=0.01)
+    eta = r.column("eta_x2.00")
+    i = int(np.nanargmax(eta))
+    # measured: 0.0280 m (-6.7%) at t = 6.000 s with 1.2 spacings in the
+    # amplitude; 15% for the coarse crest, two samples for the time
+    assert eta[i] == pytest.approx(0.03, rel=0.15)
+    assert r.t[i] == pytest.approx(6.0, abs=0.02)
+
+
+def test_bad_focused_values_are_named():
+    with pytest.raises(ValueError, match="more than half the signal's repeat period"):
+        st.FocusedWave(0.03, 1.0, x_focus=2.0, t_focus=60.0)
+    with pytest.raises(ValueError, match="x_focus"):
+        st.FocusedWave(0.03, 1.0, x_focus=-1.0, t_focus=5.0)
+    with pytest.warns(st.SteepWaveWarning, match="break before its focus"):
+        Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.FocusedWave(0.3, 1.0, 2.0, 6.0))

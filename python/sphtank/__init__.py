@@ -26,7 +26,8 @@ from .runner import MachWarning, RunInterrupted, RunResult, Runner  # noqa: F401
 from .scene import Scene  # noqa: F401
 from .sim import Simulation, set_threads  # noqa: F401
 from .sweep import sweep  # noqa: F401
-from .signals import IrregularWave, PaddleSeries, SolitaryWave, SurfaceSeries  # noqa: F401
+from .signals import (FocusedWave, IrregularWave, PaddleSeries, SolitaryWave,  # noqa: F401
+                      SurfaceSeries)
 from .wavemaker import RegularWave, SteepWaveWarning  # noqa: F401
 
 __version__ = version()  # libsph's, from the file VERSION

@@ -1,6 +1,6 @@
 """Wave signals a piston makes other than a regular wave: irregular seas
-(JONSWAP, Pierson-Moskowitz), a solitary wave, a laboratory paddle file and a
-target elevation at the paddle.
+(JONSWAP, Pierson-Moskowitz), a focused wave group, a solitary wave, a
+laboratory paddle file and a target elevation at the paddle.
 
 Each signal gives, at times t (numpy arrays), the target elevation at the
 paddle face eta(t) and the piston's displacement X(t) and velocity U(t).
@@ -33,6 +33,16 @@ def _ramp(t, duration):
     dr = np.where((t > 0.0) & (t < duration),
                   0.5 * math.pi / duration * np.sin(math.pi * a), 0.0)
     return r, dr
+
+
+def _spectrum_shape(f, tp, spectrum, gamma):
+    """Unnormalised Pierson-Moskowitz (spectrum "pm") or JONSWAP shape at f."""
+    fp = 1.0 / tp
+    base = f ** -5.0 * np.exp(-1.25 * (fp / f) ** 4)
+    if spectrum == "pm":
+        return base
+    sigma = np.where(f <= fp, 0.07, 0.09)
+    return base * gamma ** np.exp(-((f - fp) ** 2) / (2.0 * sigma ** 2 * fp ** 2))
 
 
 class _Components:
@@ -124,12 +134,7 @@ class IrregularWave(_Components):
         self.phase = np.random.default_rng(self.seed).uniform(0.0, 2.0 * math.pi, self.n)
 
     def _shape(self, f):
-        fp = 1.0 / self.tp
-        base = f ** -5.0 * np.exp(-1.25 * (fp / f) ** 4)
-        if self.spectrum == "pm":
-            return base
-        sigma = np.where(f <= fp, 0.07, 0.09)
-        return base * self.gamma ** np.exp(-((f - fp) ** 2) / (2.0 * sigma ** 2 * fp ** 2))
+        return _spectrum_shape(f, self.tp, self.spectrum, self.gamma)
 
     def density(self, f):
         """Target spectral density S(f) [m^2/Hz], normalised over the band."""
@@ -152,6 +157,69 @@ class IrregularWave(_Components):
             warnings.warn(f"irregular sea Hs = {self.hs:g} m, Tp = {self.tp:g} s has peak "
                           f"steepness Hs/Lp = {steep:.3f}, above the Miche limit "
                           f"{limit:.3f}: its highest waves will break", SteepWaveWarning,
+                          stacklevel=4)
+
+
+class FocusedWave(_Components):
+    """A focused wave group of the NewWave type: crest amplitude a [m] (the
+    elevation at the focus, in linear theory) reached at distance x_focus [m]
+    from the paddle at time t_focus [s]. The components' amplitudes follow
+    the spectrum's shape (JONSWAP with gamma, or "pm") of peak period tp,
+    a_i = a S(f_i) / sum S(f_j), so that they add up to a, and their phases
+    phi_i = k_i x_focus - omega_i t_focus put every crest at the focus
+    together; n components at whole multiples of df between f_min and f_max
+    (default 0.5 fp to 3 fp). The signal repeats after 1 / df, which must
+    exceed twice t_focus; the group is quiet at the start if t_focus is a
+    few group-travel times past the paddle."""
+
+    def __init__(self, amplitude, tp, x_focus, t_focus, spectrum="jonswap", gamma=3.3, n=100,
+                 f_min=None, f_max=None):
+        self.a = positive("focused wave amplitude", amplitude, hi=100.0)
+        self.tp = positive("tp", tp, hi=1e4)
+        self.x_focus = positive("x_focus", x_focus, hi=1e6)
+        self.t_focus = positive("t_focus", t_focus, hi=1e6)
+        if spectrum not in SPECTRA:
+            raise ValueError(f"spectrum {spectrum!r} must be one of {', '.join(SPECTRA)}")
+        self.spectrum = spectrum
+        self.gamma = number("gamma", gamma, 1.0, 20.0)
+        self.n = integer("n components", n, 2, 100000)
+        fp = 1.0 / self.tp
+        self.f_min = 0.5 * fp if f_min is None else positive("f_min", f_min)
+        self.f_max = 3.0 * fp if f_max is None else positive("f_max", f_max)
+        if not self.f_max > self.f_min:
+            raise ValueError(f"f_max {self.f_max:g} Hz must be above f_min {self.f_min:g} Hz")
+        self.df = (self.f_max - self.f_min) / self.n
+        if 1.0 / self.df < 2.0 * self.t_focus:
+            raise ValueError(f"t_focus {self.t_focus:g} s is more than half the signal's "
+                             f"repeat period {1.0 / self.df:.3g} s: raise n")
+        i0 = int(round(self.f_min / self.df))
+        self.f = (i0 + 1 + np.arange(self.n)) * self.df
+        shape = _spectrum_shape(self.f, self.tp, self.spectrum, self.gamma)
+        self.amp = self.a * shape / shape.sum()
+        self.omega = 2.0 * math.pi * self.f
+        self.phase = np.zeros(self.n)  # set by setup(), which knows the depth
+
+    def setup(self, depth, g):
+        super().setup(depth, g)
+        k = self.kh / self.depth
+        self.phase = k * self.x_focus - self.omega * self.t_focus
+        return self
+
+    def describe(self):
+        return {"type": "focused", "amplitude_m": self.a, "tp_s": self.tp,
+                "x_focus_m": self.x_focus, "t_focus_s": self.t_focus,
+                "spectrum": self.spectrum, "gamma": self.gamma if self.spectrum == "jonswap"
+                else None, "components": self.n, "band_hz": [self.f_min, self.f_max],
+                "repeat_period_s": self.repeat_period()}
+
+    def check_breaking(self, depth, g=waves.G):
+        kp = waves.wave_number(2 * math.pi / self.tp, depth, g)
+        steep = 2.0 * self.a * kp / (2 * math.pi)
+        limit = 0.142 * math.tanh(kp * depth)
+        if steep > limit:
+            warnings.warn(f"focused wave 2a = {2 * self.a:g} m, Tp = {self.tp:g} s has "
+                          f"steepness 2a/Lp = {steep:.3f}, above the Miche limit "
+                          f"{limit:.3f}: it will break before its focus", SteepWaveWarning,
                           stacklevel=4)
 
 

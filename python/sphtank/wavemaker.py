@@ -9,7 +9,8 @@ from .signals import SteepWaveWarning  # noqa: F401  (re-exported)
 from .validate import integer, number, positive
 
 #: Waves a paddle makes other than RegularWave (signals.py).
-SIGNALS = (signals.IrregularWave, signals.SolitaryWave, signals.PaddleSeries,
+SIGNALS = (signals.IrregularWave, signals.FocusedWave, signals.SolitaryWave,
+           signals.PaddleSeries,
            signals.SurfaceSeries)
 
 
@@ -63,7 +64,7 @@ class Paddle:
             raise ValueError(f"gain {gain!r} must be one of {', '.join(GAINS)}")
         if wave is not None and not isinstance(wave, (RegularWave,) + SIGNALS):
             raise ValueError(f"wave {wave!r} must be a RegularWave, IrregularWave, "
-                             "SolitaryWave, PaddleSeries, SurfaceSeries or None")
+                             "FocusedWave, SolitaryWave, PaddleSeries, SurfaceSeries or None")
         if isinstance(wave, SIGNALS) and kind != "piston":
             raise ValueError(f"a {type(wave).__name__} is made by a piston (its transfer "
                              "function is the piston's); use scene.piston")
