@@ -193,8 +193,8 @@ def seawall(tmp_path_factory):
 
 def test_seawall_runs_with_sps(seawall):
     out, res = seawall
-    # the overtopping jet falls into the lee at up to ~4.7 m/s: Mach 0.062 at
-    # dx 0.05 m, 0.105 at 0.025 m (coefsound 20): density errors ~Ma^2 = 1%
+    # the overtopping jet falls into the lee at up to ~4.5 m/s: Mach 0.100 at
+    # dx 0.05 m, 0.085 at 0.025 m (coefsound 20): density errors ~Ma^2 = 1%
     # accepted for this case
     info = common_files(out, max_mach=0.15)
     assert info["config"]["sps"] == 1
@@ -272,3 +272,38 @@ def test_irregular_flume_short_run(tmp_path_factory):
     # 10% (the regular waves lose 1-3% at this dx; measured -5.6%)
     assert abs(m["hm0_incident_vs_linear_window"]) < 0.10
     assert abs(m["paddle_mean_over_stroke"]) < 0.1
+
+
+def test_eurotop_discharge_follows_its_formula():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "overtopping_irregular", os.path.join(os.path.dirname(__file__), "..", "cases",
+                                              "overtopping_irregular.py"))
+    oi = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(oi)
+    hm0, tm10, rc = 0.08, 1.3, 0.1
+    q, xi = oi.eurotop_discharge(hm0, tm10, 3.0, rc)
+    # by hand: xi = (1/3) / sqrt(2 pi Hm0 / (g Tm-1,0^2)) = 1.914; Eq. 5.10
+    # gives 0.023 / sqrt(1/3) xi exp(-(2.7 Rc / (xi Hm0))^1.3) = 0.00943,
+    # just above its maximum 0.09 exp(-(1.5 Rc / Hm0)^1.3) = 0.00935 (Eq.
+    # 5.11), which therefore governs
+    assert xi == pytest.approx((1 / 3) / math.sqrt(2 * math.pi * hm0 / (9.81 * tm10 ** 2)))
+    brk = 0.023 / math.sqrt(1 / 3) * xi * math.exp(-(2.7 * rc / (xi * hm0)) ** 1.3)
+    cap = 0.09 * math.exp(-(1.5 * rc / hm0) ** 1.3)
+    assert q == pytest.approx(math.sqrt(9.81 * hm0 ** 3) * min(brk, cap), rel=1e-12)
+    lo, _ = oi.eurotop_discharge(hm0, tm10, 3.0, rc, z=-1.645)
+    hi, _ = oi.eurotop_discharge(hm0, tm10, 3.0, rc, z=1.645)
+    assert lo < q < hi and hi / lo > 2.0  # the band spans a factor of several
+    # more freeboard, less water
+    assert oi.eurotop_discharge(hm0, tm10, 3.0, 2 * rc)[0] < 0.2 * q
+
+
+def test_overtopping_irregular_short_run_keeps_its_records(tmp_path_factory):
+    """10 s, shorter than the warm-up: the records are written and the
+    metrics that need the window are null, not an error (the case's 390 s
+    run is in results/overtopping_irregular)."""
+    out, results = run_case("overtopping_irregular", tmp_path_factory, t_end=10.0)
+    info = common_files(out, max_mach=0.15)
+    assert info["metrics"] is None and info["metrics_error"]
+    assert info["excluded"] == 0
+    assert info["speed_of_sound"]["coefsound"] > 10  # breaking on the dike's slope

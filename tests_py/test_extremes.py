@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import sphtank as st
-from sphtank import analysis, waves
+from sphtank import analysis, geometry, waves
 from sphtank.flume import arrival
 from sphtank.sim import FLUID
 
@@ -371,6 +371,32 @@ def test_a_dam_break_against_a_wall_loses_no_particle(boundary):
               boundary=boundary)
     s.sampler("leaked", lambda sim: leaked(sim, s))
     r, _ = run(s, 1.0, gauge_every=0.01)
+    assert_healthy(r)
+    assert np.all(r.column("leaked") == 0)
+
+
+@slow  # about 2 minutes on one thread
+def test_a_wave_breaking_on_a_1_to_2_slope_loses_no_particle():
+    # H/dx = 10: H = 0.08 m, T = 1 s in 0.2 m of water (H/d 0.4) runs up and
+    # breaks on a 1:2 slope for four seconds; nothing may end up behind the
+    # bed, the slope or the paddle
+    s = st.Scene(dx=0.008, depth=0.2, name="break12")
+    s.tank(length=2.4, height=0.5)
+    paddle = s.piston(wave=st.RegularWave(0.08, 1.0)).paddles[0]
+    s.solid([(1.6, 0.0), (2.4, 0.4), (2.4, 0.0)], name="slope")
+    s.fill()
+    slope = np.array([(1.6, 0.0), (2.4, 0.4), (2.4, 0.0)])
+
+    def behind(sim):
+        p = sim.particles
+        f = p.kind == FLUID
+        pts = np.column_stack([p.x[f], p.z[f]])
+        # more than half a spacing inside the slope (past its first layer)
+        inside = geometry.inside_polygon(pts, slope) & \
+            (geometry.distance_to_polygon(pts, slope) > 0.5 * s.dx)
+        return leaked(sim, s, paddle) + int(inside.sum())
+    s.sampler("leaked", behind)
+    r, _ = run(s, 4.0, gauge_every=0.02)
     assert_healthy(r)
     assert np.all(r.column("leaked") == 0)
 
