@@ -382,7 +382,7 @@ def test_a_wave_breaking_on_a_1_to_2_slope_loses_no_particle():
     # bed, the slope or the paddle
     s = st.Scene(dx=0.008, depth=0.2, name="break12")
     s.tank(length=2.4, height=0.5)
-    paddle = s.piston(wave=st.RegularWave(0.08, 1.0)).paddles[0]
+    paddle = s.piston(wave=st.RegularWave(0.08, 1.0))
     s.solid([(1.6, 0.0), (2.4, 0.4), (2.4, 0.0)], name="slope")
     s.fill()
     slope = np.array([(1.6, 0.0), (2.4, 0.4), (2.4, 0.0)])
