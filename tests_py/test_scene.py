@@ -62,8 +62,9 @@ def test_the_bed_walls_and_solids_become_outlines_that_hold_every_particle():
     s.solid(dike, name="dike")
     s.fill()
     b = s.build()
-    # the bed, the right wall and the dike; the paddle moves, so it is none
-    assert len(b.outlines) == 3
+    # the bed, the wall behind the paddle's bed, the right wall and the dike;
+    # the paddle moves, so it is none
+    assert len(b.outlines) == 4
     assert np.allclose(b.outlines[-1], dike)
     fluid = np.column_stack([b.x[b.kind == FLUID], b.z[b.kind == FLUID]])
     for poly in b.outlines:

@@ -474,7 +474,8 @@ class Scene:
 
     def _outlines(self, tank):
         """The solids the fluid may not enter: the bed, the tank's walls (as
-        thick as their layers) and every solid()."""
+        thick as their layers; behind a paddle at the tank's start, a wall at
+        the end of the bed behind it) and every solid()."""
         dx, nl = self.dx, self.wall_layers
         x0, x1, top = tank["x0"], tank["x1"], self.bed + tank["height"]
         behind = max([dx] + [4.0 * p.stroke + 0.1 * self.depth for p in self.paddles])
@@ -484,7 +485,10 @@ class Scene:
         def box(xa, za, xb, zb):
             return np.array([(xa, za), (xb, za), (xb, zb), (xa, zb)])
         out = [box(left, lo, right, self.bed)]
-        if tank["left_wall"] and not any(abs(p.x - x0) < 1e-9 for p in self.paddles):
+        if any(abs(p.x - x0) < 1e-9 for p in self.paddles):
+            # water that splashes over the paddle stays behind it, on the bed
+            out.append(box(left - thick, lo, left, top))
+        elif tank["left_wall"]:
             out.append(box(x0 - thick, lo, x0, top))
         if tank["right_wall"]:
             out.append(box(x1, lo, x1 + thick, top))
