@@ -49,6 +49,25 @@ class _Components:
     """A sum of linear components a_i cos(w_i t + phi_i) at the paddle face,
     at frequencies spaced df apart, peak period tp."""
 
+    def _band(self, tp, spectrum, gamma, n, f_min, f_max, n_min=1):
+        """Checks and sets the spectrum and the band; returns the n component
+        frequencies, whole multiples of df so that the signal repeats after
+        1 / df."""
+        self.tp = positive("tp", tp, hi=1e4)
+        if spectrum not in SPECTRA:
+            raise ValueError(f"spectrum {spectrum!r} must be one of {', '.join(SPECTRA)}")
+        self.spectrum = spectrum
+        self.gamma = number("gamma", gamma, 1.0, 20.0)
+        self.n = integer("n components", n, n_min, 100000)
+        fp = 1.0 / self.tp
+        self.f_min = 0.5 * fp if f_min is None else positive("f_min", f_min)
+        self.f_max = 3.0 * fp if f_max is None else positive("f_max", f_max)
+        if not self.f_max > self.f_min:
+            raise ValueError(f"f_max {self.f_max:g} Hz must be above f_min {self.f_min:g} Hz")
+        self.df = (self.f_max - self.f_min) / self.n
+        self._i0 = int(round(self.f_min / self.df))
+        return (self._i0 + 1 + np.arange(self.n)) * self.df
+
     @property
     def period(self):
         return self.tp
@@ -111,22 +130,8 @@ class IrregularWave(_Components):
     def __init__(self, hs, tp, spectrum="jonswap", gamma=3.3, seed=0, n=200, f_min=None,
                  f_max=None):
         self.hs = positive("hs", hs, hi=100.0)
-        self.tp = positive("tp", tp, hi=1e4)
-        if spectrum not in SPECTRA:
-            raise ValueError(f"spectrum {spectrum!r} must be one of {', '.join(SPECTRA)}")
-        self.spectrum = spectrum
-        self.gamma = number("gamma", gamma, 1.0, 20.0)
         self.seed = integer("seed", seed, 0, 2**63 - 1)
-        self.n = integer("n components", n, 1, 100000)
-        fp = 1.0 / self.tp
-        self.f_min = 0.5 * fp if f_min is None else positive("f_min", f_min)
-        self.f_max = 3.0 * fp if f_max is None else positive("f_max", f_max)
-        if not self.f_max > self.f_min:
-            raise ValueError(f"f_max {self.f_max:g} Hz must be above f_min {self.f_min:g} Hz")
-        self.df = (self.f_max - self.f_min) / self.n
-        # whole multiples of df, so that the signal repeats after 1 / df
-        self._i0 = int(round(self.f_min / self.df))
-        f = (self._i0 + 1 + np.arange(self.n)) * self.df
+        f = self._band(tp, spectrum, gamma, n, f_min, f_max)
         s = self.density(f)
         self.f = f
         self.amp = np.sqrt(2.0 * s * self.df)
@@ -175,25 +180,12 @@ class FocusedWave(_Components):
     def __init__(self, amplitude, tp, x_focus, t_focus, spectrum="jonswap", gamma=3.3, n=100,
                  f_min=None, f_max=None):
         self.a = positive("focused wave amplitude", amplitude, hi=100.0)
-        self.tp = positive("tp", tp, hi=1e4)
         self.x_focus = positive("x_focus", x_focus, hi=1e6)
         self.t_focus = positive("t_focus", t_focus, hi=1e6)
-        if spectrum not in SPECTRA:
-            raise ValueError(f"spectrum {spectrum!r} must be one of {', '.join(SPECTRA)}")
-        self.spectrum = spectrum
-        self.gamma = number("gamma", gamma, 1.0, 20.0)
-        self.n = integer("n components", n, 2, 100000)
-        fp = 1.0 / self.tp
-        self.f_min = 0.5 * fp if f_min is None else positive("f_min", f_min)
-        self.f_max = 3.0 * fp if f_max is None else positive("f_max", f_max)
-        if not self.f_max > self.f_min:
-            raise ValueError(f"f_max {self.f_max:g} Hz must be above f_min {self.f_min:g} Hz")
-        self.df = (self.f_max - self.f_min) / self.n
+        self.f = self._band(tp, spectrum, gamma, n, f_min, f_max, n_min=2)
         if 1.0 / self.df < 2.0 * self.t_focus:
             raise ValueError(f"t_focus {self.t_focus:g} s is more than half the signal's "
                              f"repeat period {1.0 / self.df:.3g} s: raise n")
-        i0 = int(round(self.f_min / self.df))
-        self.f = (i0 + 1 + np.arange(self.n)) * self.df
         shape = _spectrum_shape(self.f, self.tp, self.spectrum, self.gamma)
         self.amp = self.a * shape / shape.sum()
         self.omega = 2.0 * math.pi * self.f
