@@ -35,6 +35,13 @@ def _ramp(t, duration):
     return r, dr
 
 
+def _steepness(height, tp, depth, g):
+    """(H / Lp, the Miche limit 0.142 tanh(kp d)) of a wave of height H at
+    the peak period tp."""
+    kp = waves.wave_number(2 * math.pi / tp, depth, g)
+    return height * kp / (2 * math.pi), 0.142 * math.tanh(kp * depth)
+
+
 def _spectrum_shape(f, tp, spectrum, gamma):
     """Unnormalised Pierson-Moskowitz (spectrum "pm") or JONSWAP shape at f."""
     fp = 1.0 / tp
@@ -155,9 +162,7 @@ class IrregularWave(_Components):
                 "phases": "uniform random, numpy default_rng(seed)"}
 
     def check_breaking(self, depth, g=waves.G):
-        kp = waves.wave_number(2 * math.pi / self.tp, depth, g)
-        steep = self.hs * kp / (2 * math.pi)
-        limit = 0.142 * math.tanh(kp * depth)
+        steep, limit = _steepness(self.hs, self.tp, depth, g)
         if steep > limit:
             warnings.warn(f"irregular sea Hs = {self.hs:g} m, Tp = {self.tp:g} s has peak "
                           f"steepness Hs/Lp = {steep:.3f}, above the Miche limit "
@@ -205,9 +210,7 @@ class FocusedWave(_Components):
                 "repeat_period_s": self.repeat_period()}
 
     def check_breaking(self, depth, g=waves.G):
-        kp = waves.wave_number(2 * math.pi / self.tp, depth, g)
-        steep = 2.0 * self.a * kp / (2 * math.pi)
-        limit = 0.142 * math.tanh(kp * depth)
+        steep, limit = _steepness(2.0 * self.a, self.tp, depth, g)
         if steep > limit:
             warnings.warn(f"focused wave 2a = {2 * self.a:g} m, Tp = {self.tp:g} s has "
                           f"steepness 2a/Lp = {steep:.3f}, above the Miche limit "
