@@ -47,7 +47,7 @@ PYDEPS = numpy scipy cffi vtk matplotlib tqdm distributed dask-jobqueue pytest h
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 
 .PHONY: FORCE all lib help deps test test-c test-py check-asan check-valgrind check-install \
-        install uninstall demo run-demo venv python bench study test-extremes test-all clean
+        install uninstall demo run-demo venv python bench study test-extremes test-all docs clean
 
 all: lib
 
@@ -70,6 +70,8 @@ help:
 	@echo "  make venv           create .venv with the Python packages and sphtank"
 	@echo "  make bench          speed benchmark (bench/results/)"
 	@echo "  make study          accuracy-versus-cost study (bench/results/)"
+	@echo "  make docs           the API reference from the docstrings (build/docs/index.html);"
+	@echo "                      fails on any warning"
 	@echo "  make clean          remove build products"
 
 # --- Debian packages ------------------------------------------------------
@@ -201,6 +203,18 @@ demo: deps
 
 run-demo: $(VENV)/.sphtank
 	$(VENV)/bin/sphtank run wave_flume --out out/wave_flume
+
+# Sphinx builds from the installed package; -W: a public function without a
+# numpydoc docstring, or with a parameter left undocumented, fails the build
+DOCDEPS = sphinx numpydoc
+DOCS_STAMP = $(VENV)/.docdeps-$(shell echo '$(DOCDEPS)' | md5sum | cut -c1-8)
+$(DOCS_STAMP): $(DEPS_STAMP)
+	$(PIP) install -q $(DOCDEPS)
+	touch $@
+
+docs: $(VENV)/.sphtank $(DOCS_STAMP)
+	$(VENV)/bin/sphinx-build -W --keep-going -q -b html docs/api $(BUILD)/docs
+	@echo "API reference: $(BUILD)/docs/index.html"
 
 bench: $(VENV)/.sphtank
 	$(PY) bench/bench.py

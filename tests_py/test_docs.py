@@ -75,3 +75,43 @@ def test_every_public_function_is_in_the_guide():
               if not n.startswith("_")]
     missing = [n for n in names if f"{n}(" not in guide and f"`{n}`" not in guide]
     assert not missing, missing
+
+
+def _public_api():
+    """(name, function) of everything the API reference (docs/api) shows: the
+    package's functions, the public methods and properties of its classes, and
+    the analysis and wave-theory functions."""
+    from sphtank.case import Case
+    out = []
+    classes = [Case] + [o for n, o in vars(st).items()
+                        if inspect.isclass(o) and not n.startswith("_")
+                        and not issubclass(o, (Exception, Warning))]
+    for cls in classes:
+        for n, v in vars(cls).items():
+            if n.startswith("_") and n != "__init__":
+                continue
+            f = v.fget if isinstance(v, property) else getattr(v, "__func__", v)
+            if inspect.isfunction(f) and f.__doc__ is not None or n == "__init__":
+                out.append((f"{cls.__name__}.{n}", f))
+    out += [(f"sphtank.{n}", getattr(st, n)) for n in ("run", "set_threads", "sweep", "version")]
+    for mod, homes in ((analysis, ("sphtank.analysis", "sphtank.spectral")),
+                       (waves, ("sphtank.waves",))):
+        out += [(f"{mod.__name__}.{n}", f) for n, f in inspect.getmembers(mod, inspect.isfunction)
+                if not n.startswith("_") and f.__module__ in homes]
+    return out
+
+
+def test_public_api_has_type_hints():
+    missing = []
+    for name, f in _public_api():
+        sig = inspect.signature(f)
+        for p in sig.parameters.values():
+            if p.name in ("self", "cls") or p.name.startswith("_") or \
+                    p.kind in (p.VAR_KEYWORD, p.VAR_POSITIONAL):
+                continue
+            if p.annotation is p.empty:
+                missing.append(f"{name}({p.name})")
+        if not name.endswith("__init__") and sig.return_annotation is sig.empty:
+            missing.append(f"{name} -> ?")
+    assert len(_public_api()) > 100  # the reference covers the whole API
+    assert not missing, missing

@@ -33,7 +33,24 @@ from .wavemaker import RegularWave, SteepWaveWarning  # noqa: F401
 __version__ = version()  # libsph's, from the file VERSION
 
 
-def run(scene, out, t_end, **options):
-    """Builds scene and runs it into folder out until t_end [s]; options are
-    those of Runner (output_every, gauge_every, threads, progress, ...)."""
+def run(scene: Scene, out: str, t_end: float, **options) -> RunResult:
+    """Builds a scene and runs it.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene.
+    out : str
+        The output folder.
+    t_end : float
+        Simulated time [s].
+    **options
+        Those of :class:`Runner` (output_every, gauge_every, threads,
+        progress, ...).
+
+    Returns
+    -------
+    RunResult
+        The gauges and summary; run.json is written into out.
+    """
     return Runner(scene.build(), out, t_end, **options).run()

@@ -4,9 +4,17 @@ from ._sphlib import ffi, lib  # noqa: F401  (re-exported)
 
 
 class SphError(RuntimeError):
-    """A libsph call failed; ``status`` is the sph_status name."""
+    """A libsph call failed.
 
-    def __init__(self, status, message):
+    Parameters
+    ----------
+    status : str
+        The sph_status name (``"SPH_EINVAL"``, ...), kept as ``status``.
+    message : str
+        libsph's message, which names the bad value.
+    """
+
+    def __init__(self, status: str, message: str):
         super().__init__(message)
         self.status = status
 
@@ -65,5 +73,6 @@ def check(status):
     raise _BY_STATUS.get(status, SphError)(name, message or name)
 
 
-def version():
+def version() -> str:
+    """libsph's version (the file VERSION), which is sphtank's."""
     return ffi.string(lib.sph_version()).decode()

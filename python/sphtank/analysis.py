@@ -2,9 +2,13 @@
 coefficients (Goda & Suzuki 1976, Mansard & Funke 1980), the paper's
 agreement statistics (Eq. 28-29) and linear theory for comparison; the
 spectral analysis of irregular seas is in spectral.py and re-exported here."""
+from __future__ import annotations
+
 import math
+from typing import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import waves
 from .spectral import incident_reflected, spectrum, wave_statistics  # noqa: F401
@@ -18,11 +22,23 @@ def _window(t, eta, t0, t1):
     return t[keep], eta[keep]
 
 
-def zero_crossing(t, eta, t0=None, t1=None):
-    """Zero up-crossing analysis of eta(t) over [t0, t1] about its mean.
+def zero_crossing(t: ArrayLike, eta: ArrayLike, t0: float | None = None,
+                  t1: float | None = None) -> dict:
+    """Zero up-crossing analysis of a record about its mean.
 
-    Returns a dict with the mean wave height and period, the individual
-    heights and periods, and the number of complete waves."""
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m]; non-finite elevations are skipped.
+    t0, t1 : float, optional
+        The window analysed [s]; the whole record by default.
+
+    Returns
+    -------
+    dict
+        ``height`` and ``period`` (means over the complete waves), ``heights``
+        and ``periods`` (one per wave), ``n_waves`` and ``mean_level``.
+    """
     t, eta = _window(t, eta, t0, t1)
     if t.size < 3:
         raise ValueError(f"zero_crossing needs at least 3 samples in the window, got {t.size}")
@@ -46,11 +62,27 @@ def zero_crossing(t, eta, t0=None, t1=None):
     }
 
 
-def period_heights(t, eta, t0, period):
-    """Crest-to-trough height of eta in each whole period [t0 + k T, t0 +
-    (k + 1) T) that the record covers; NaN for a period without a finite
-    sample. Unlike zero_crossing it needs no crossings, so it also measures
-    a standing-wave node or a wave train still growing."""
+def period_heights(t: ArrayLike, eta: ArrayLike, t0: float, period: float) -> np.ndarray:
+    """Crest-to-trough height in each whole period of a record.
+
+    Unlike :func:`zero_crossing` it needs no crossings, so it also measures a
+    standing-wave node or a wave train still growing.
+
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m].
+    t0 : float
+        Start of the first period [s].
+    period : float
+        Length of each period [s], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The height of each period [t0 + k T, t0 + (k + 1) T) the record
+        covers; NaN for a period without a finite sample.
+    """
     if not period > 0.0:
         raise ValueError(f"period_heights needs a period > 0, got {period}")
     t = np.asarray(t, dtype=float)
@@ -65,10 +97,29 @@ def period_heights(t, eta, t0, period):
     return np.array(out)
 
 
-def fitted_period(t, eta, guess, t0=None, t1=None, span=0.3):
-    """Period of the sinusoid c + a cos(wt) + b sin(wt) that fits eta best
-    (least squares), searched within +-span of guess: robust against the
-    spikes and high modes that upset zero crossings of short records."""
+def fitted_period(t: ArrayLike, eta: ArrayLike, guess: float, t0: float | None = None,
+                  t1: float | None = None, span: float = 0.3) -> float:
+    """Period of the sinusoid c + a cos(wt) + b sin(wt) that fits a record best.
+
+    Robust against the spikes and high modes that upset zero crossings of
+    short records.
+
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m].
+    guess : float
+        Expected period [s].
+    t0, t1 : float, optional
+        The window fitted [s].
+    span : float
+        The search covers guess (1 -+ span).
+
+    Returns
+    -------
+    float
+        The least-squares period [s].
+    """
     tw, ew = _window(t, eta, t0, t1)
     if tw.size < 8:
         raise ValueError(f"fitted_period needs at least 8 samples, got {tw.size}")
@@ -91,8 +142,26 @@ def fitted_period(t, eta, guess, t0=None, t1=None, span=0.3):
     return 0.5 * (lo + hi)
 
 
-def harmonic_fit(t, eta, period, t0=None, t1=None):
-    """Least-squares fit eta = c + Re(Z exp(i omega t)); returns (Z, c)."""
+def harmonic_fit(t: ArrayLike, eta: ArrayLike, period: float, t0: float | None = None,
+                 t1: float | None = None) -> tuple[complex, float]:
+    """Least-squares fit eta = c + Re(Z exp(i omega t)) at a known period.
+
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m].
+    period : float
+        The period fitted [s].
+    t0, t1 : float, optional
+        The window fitted [s].
+
+    Returns
+    -------
+    Z : complex
+        Complex amplitude [m].
+    c : float
+        Mean level [m].
+    """
     t, eta = _window(t, eta, t0, t1)
     w = 2.0 * math.pi / period
     a = np.column_stack([np.cos(w * t), -np.sin(w * t), np.ones_like(t)])
@@ -125,23 +194,86 @@ def _reflection(t, records, xs, depth, period, t0, t1, g, min_sin):
             "kr": abs(ar) / abs(ai), "wave_number": k}
 
 
-def reflection_goda(t, eta1, eta2, x1, x2, depth, period, t0=None, t1=None, g=waves.G):
-    """Goda & Suzuki (1976) two-gauge separation of incident and reflected
-    regular waves of the given period; the waves travel towards +x."""
+def reflection_goda(t: ArrayLike, eta1: ArrayLike, eta2: ArrayLike, x1: float, x2: float,
+                    depth: float, period: float, t0: float | None = None,
+                    t1: float | None = None, g: float = waves.G) -> dict:
+    """Goda & Suzuki (1976) two-gauge separation of regular incident and reflected waves.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s] shared by both records.
+    eta1, eta2 : array_like
+        Elevations [m] at the two gauges.
+    x1, x2 : float
+        Gauge positions [m]; the incident waves travel towards +x.
+    depth, period : float
+        Water depth [m] and wave period [s].
+    t0, t1 : float, optional
+        The window analysed [s].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    dict
+        ``incident_amplitude``, ``reflected_amplitude`` [m], ``kr`` and
+        ``wave_number`` [1/m].
+
+    Raises
+    ------
+    ValueError
+        If the gauges are close to a multiple of half a wavelength apart.
+    """
     return _reflection(t, [eta1, eta2], [x1, x2], depth, period, t0, t1, g, 0.1)
 
 
-def reflection_mansard_funke(t, records, xs, depth, period, t0=None, t1=None, g=waves.G):
-    """Mansard & Funke (1980) least-squares separation from three (or more)
-    gauges; more robust than two gauges against noise and gauge spacing."""
+def reflection_mansard_funke(t: ArrayLike, records: Sequence[ArrayLike], xs: Sequence[float],
+                             depth: float, period: float, t0: float | None = None,
+                             t1: float | None = None, g: float = waves.G) -> dict:
+    """Mansard & Funke (1980) least-squares separation from three or more gauges.
+
+    More robust than two gauges against noise and gauge spacing.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s] shared by the records.
+    records : sequence of array_like
+        Elevations [m], one record per gauge.
+    xs : sequence of float
+        Gauge positions [m]; the incident waves travel towards +x.
+    depth, period : float
+        Water depth [m] and wave period [s].
+    t0, t1 : float, optional
+        The window analysed [s].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    dict
+        As :func:`reflection_goda`.
+    """
     if len(records) < 3 or len(records) != len(xs):
         raise ValueError(f"Mansard & Funke needs three or more gauges, got {len(records)}")
     return _reflection(t, records, xs, depth, period, t0, t1, g, 0.05)
 
 
-def agreement(num, exp):
-    """The paper's Ar and Pd (Eq. 28-29) and the RMSE of a numerical series
-    against a reference on the same samples."""
+def agreement(num: ArrayLike, exp: ArrayLike) -> dict:
+    """The paper's agreement statistics of a series against a reference.
+
+    Parameters
+    ----------
+    num, exp : array_like
+        The numerical and the reference series, on the same samples.
+
+    Returns
+    -------
+    dict
+        ``Ar`` (Eq. 28, amplitude ratio), ``Pd`` (Eq. 29, phase and shape
+        difference) and ``RMSE`` (in the series' unit).
+    """
     num = np.asarray(num, dtype=float)
     exp = np.asarray(exp, dtype=float)
     if num.shape != exp.shape or num.size == 0:
@@ -149,14 +281,35 @@ def agreement(num, exp):
     den = float(np.sum(exp ** 2))
     if den == 0.0:
         raise ValueError("the reference series is identically zero")
-    return {"Ar": math.sqrt(float(np.sum(num ** 2)) / den),
-            "Pd": math.sqrt(float(np.sum((num - exp) ** 2)) / den),
+    return {"Ar": math.sqrt(float(np.sum(num ** 2)) / den),  # Eq. 28
+            "Pd": math.sqrt(float(np.sum((num - exp) ** 2)) / den),  # Eq. 29
             "RMSE": math.sqrt(float(np.mean((num - exp) ** 2)))}
 
 
-def linear_elevation(t, x, height, period, depth, x0=0.0, g=waves.G):
-    """Elevation of a linear progressive wave of a piston at x0 (Eq. 20
-    without the evanescent modes): (H/2) cos(k (x - x0) - omega t)."""
+def linear_elevation(t: ArrayLike, x: float, height: float, period: float, depth: float,
+                     x0: float = 0.0, g: float = waves.G) -> np.ndarray:
+    """Elevation of the linear progressive wave of a piston.
+
+    Eq. 20 without the evanescent modes: (H/2) cos(k (x - x0) - omega t).
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s].
+    x : float
+        Position [m].
+    height, period, depth : float
+        Wave height [m], period [s] and water depth [m].
+    x0 : float
+        The paddle's rest position [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    numpy.ndarray
+        Elevation [m] at each time.
+    """
     w = 2.0 * math.pi / period
     k = waves.wave_number(w, depth, g)
-    return 0.5 * height * np.cos(k * (x - x0) - w * np.asarray(t, dtype=float))
+    return 0.5 * height * np.cos(k * (x - x0) - w * np.asarray(t, dtype=float))  # Eq. 20

@@ -1,5 +1,7 @@
 """Cases: a scene, how long to run it, and what to measure. A case with
 variants runs each into DIR/<variant>/ and compares them at the top level."""
+from __future__ import annotations
+
 import argparse
 import json
 import os
@@ -7,9 +9,13 @@ import sys
 import time
 import warnings
 from functools import partial
+from typing import TYPE_CHECKING
 
 from . import output
 from .runner import SUMMARY, Runner, RunResult
+
+if TYPE_CHECKING:
+    from .scene import Built, Scene
 
 
 class MetricsWarning(UserWarning):
@@ -18,8 +24,13 @@ class MetricsWarning(UserWarning):
 
 
 class Case:
-    """Subclass and set the class attributes; implement scene() and
-    metrics(), optionally compare() and plot()."""
+    """A case: a scene, how long to run it, and what to measure.
+
+    Subclass it, set the class attributes (name, description, coarse_dx,
+    t_end, variants, parameters, ...) and implement :meth:`scene` and
+    :meth:`metrics`, optionally :meth:`compare` and :meth:`plot`;
+    ``sphtank run path/to/case.py`` then runs it like a shipped case.
+    """
 
     name = "case"
     description = ""
@@ -36,12 +47,36 @@ class Case:
     #: through self.param(name); physics options (Scene.physics) can be set too.
     parameters = {}
 
-    def param(self, name):
+    def param(self, name: str) -> object:
+        """A parameter's value on this copy.
+
+        Parameters
+        ----------
+        name : str
+            One of the class's ``parameters``.
+
+        Returns
+        -------
+        object
+            The value set by :meth:`configure`, else the default.
+        """
         return getattr(self, "_params", {}).get(name, self.parameters[name])
 
-    def configure(self, **values):
-        """A copy of the case with parameters or physics options set; a name
-        that is neither is refused, naming the ones there are."""
+    def configure(self, **values) -> Case:
+        """A copy of the case with parameters or physics options set.
+
+        Parameters
+        ----------
+        **values
+            Parameters (the class's ``parameters``) or physics options
+            (:meth:`Scene.physics`); a name that is neither is refused, naming
+            the ones there are.
+
+        Returns
+        -------
+        Case
+            The copy.
+        """
         import copy
         from .scene import DEFAULT_PHYSICS
         unknown = [k for k in values if k not in self.parameters and k not in DEFAULT_PHYSICS]
@@ -56,26 +91,93 @@ class Case:
             (out._params if k in self.parameters else out._physics)[k] = v
         return out
 
-    def settings(self):
+    def settings(self) -> dict:
         """The parameters and physics options set on this copy."""
         return dict(getattr(self, "_params", {}), **getattr(self, "_physics", {}))
 
-    def scene(self, dx, variant, paper):
+    def scene(self, dx: float, variant: str | None, paper: bool) -> Scene:
+        """The case's scene; every case implements it.
+
+        Parameters
+        ----------
+        dx : float
+            Particle spacing [m].
+        variant : str or None
+            One of the class's ``variants``.
+        paper : bool
+            Whether the run is at the paper's resolution.
+
+        Returns
+        -------
+        Scene
+            The scene, not yet built.
+        """
         raise TypeError(f"case {self.name} must define scene()")
 
-    def metrics(self, result, variant):
+    def metrics(self, result: RunResult, variant: str | None) -> dict:
+        """The metrics of one finished run, for run.json.
+
+        Parameters
+        ----------
+        result : RunResult
+            The run.
+        variant : str or None
+            Its variant.
+
+        Returns
+        -------
+        dict
+            Metric name to number.
+        """
         return {}
 
-    def compare(self, results):
-        """Top-level metrics of a multi-variant case."""
+    def compare(self, results: dict) -> dict:
+        """Top-level metrics of a multi-variant case.
+
+        Parameters
+        ----------
+        results : dict
+            {variant: RunResult} of the finished variants.
+
+        Returns
+        -------
+        dict
+            Metric name to number.
+        """
         return {}
 
-    def plot(self, results, path):
-        pass
+    def plot(self, results: dict, path: str) -> None:
+        """Draws the case's figure.
+
+        Parameters
+        ----------
+        results : dict
+            {variant: RunResult} of the finished variants.
+        path : str
+            The PNG to write.
+        """
 
     # --- running --------------------------------------------------------------
-    def build(self, dx, variant, paper, dt=None):
-        """dt: a fixed step [s] instead of the CFL step (the paper's is 5e-5)."""
+    def build(self, dx: float, variant: str | None, paper: bool,
+              dt: float | None = None) -> Built:
+        """The scene with this copy's physics options, built.
+
+        Parameters
+        ----------
+        dx : float
+            Particle spacing [m].
+        variant : str or None
+            One of the class's ``variants``.
+        paper : bool
+            Whether the run is at the paper's resolution.
+        dt : float, optional
+            A fixed step [s] instead of the CFL step (the paper's is 5e-5).
+
+        Returns
+        -------
+        Built
+            What :class:`Runner` runs.
+        """
         scene = self.scene(dx, variant, paper)
         if getattr(self, "_physics", None):
             scene.physics(**self._physics)
@@ -83,15 +185,47 @@ class Case:
             scene.physics(dt=dt)
         return scene.build()
 
-    def run(self, out, dx=None, t_end=None, threads=None, paper=False, progress=True,
-            variants=None, output_every=None, max_wall=None, dt=None, checkpoint_every=None):
-        """Runs the case (all variants unless given) and writes run.json and
-        plot.png into out; returns {variant: RunResult}. The top level also
-        compares the variants finished earlier in out with the same dx,
-        duration and step, so variants can run one at a time. max_wall [s]
-        limits the wall time of all variants together (RunInterrupted past
-        it); checkpoint_every [s of simulated time] keeps a checkpoint that a
-        killed run can resume from."""
+    def run(self, out: str, dx: float | None = None, t_end: float | None = None,
+            threads: int | None = None, paper: bool = False, progress: bool = True,
+            variants: list[str] | None = None, output_every: float | None = None,
+            max_wall: float | None = None, dt: float | None = None,
+            checkpoint_every: float | None = None) -> dict:
+        """Runs the case and writes run.json and plot.png.
+
+        The top level also compares the variants finished earlier in out with
+        the same dx, duration and step, so variants can run one at a time.
+
+        Parameters
+        ----------
+        out : str
+            The output folder; each variant runs into out/<variant>/.
+        dx : float, optional
+            Particle spacing [m]; coarse_dx (paper_dx with paper) by default.
+        t_end : float, optional
+            Simulated time [s]; the case's by default.
+        threads : int, optional
+            OpenMP threads; all cores by default.
+        paper : bool
+            The paper's resolution and duration.
+        progress : bool
+            Print progress.
+        variants : list of str, optional
+            The variants to run; all by default.
+        output_every : float, optional
+            ParaView output interval [s]; the case's by default.
+        max_wall : float, optional
+            Wall-time limit [s] of all variants together
+            (:class:`RunInterrupted` past it).
+        dt : float, optional
+            A fixed time step [s] instead of the CFL step.
+        checkpoint_every : float, optional
+            Checkpoint interval in simulated time [s].
+
+        Returns
+        -------
+        dict
+            {variant: RunResult}.
+        """
         dx = dx or (self.paper_dx if paper else self.coarse_dx)
         t_end = t_end or ((self.paper_t_end or self.t_end) if paper else self.t_end)
         names = variants or self.variants
@@ -116,10 +250,32 @@ class Case:
         self._finish(out, self._with_finished(out, results), dx, t_end, paper)
         return results
 
-    def resume(self, run_dir, t_end=None, threads=None, progress=True, max_wall=None,
-               checkpoint_every=None):
-        """Continues the run whose checkpoint is in run_dir (a variant's
-        folder also updates the comparison one level up)."""
+    def resume(self, run_dir: str, t_end: float | None = None, threads: int | None = None,
+               progress: bool = True, max_wall: float | None = None,
+               checkpoint_every: float | None = None) -> RunResult:
+        """Continues a checkpointed run of this case.
+
+        Parameters
+        ----------
+        run_dir : str
+            The run's folder (a variant's folder also updates the comparison
+            one level up).
+        t_end : float, optional
+            A new end [s]; the run's own by default.
+        threads : int, optional
+            OpenMP threads.
+        progress : bool
+            Print progress.
+        max_wall : float, optional
+            Wall-time limit [s].
+        checkpoint_every : float, optional
+            A new checkpoint interval [s]; the run's own by default.
+
+        Returns
+        -------
+        RunResult
+            The finished run.
+        """
         sim, meta = Runner.read_meta(run_dir)
         v, dx, paper, dt = meta["variant"], meta["dx"], meta["paper"], meta.get("dt")
         t_end = t_end or meta["t_end"]
@@ -138,11 +294,22 @@ class Case:
             self._finish(top, self._with_finished(top, {v: result}), dx, t_end, paper)
         return result
 
-    def reanalyse(self, out):
-        """Recomputes the metrics and plots of the finished runs in out (a
-        run's folder, or a case folder with variant folders) from their
-        gauges.csv, and rewrites their run.json; returns {variant: metrics}.
-        For an analysis that changed after the runs were made."""
+    def reanalyse(self, out: str) -> dict:
+        """Recomputes the metrics and plots of finished runs from their gauges.csv.
+
+        For an analysis that changed after the runs were made; run.json is
+        rewritten.
+
+        Parameters
+        ----------
+        out : str
+            A run's folder, or a case folder with variant folders.
+
+        Returns
+        -------
+        dict
+            {variant: metrics}.
+        """
         single = _load_finished(out)
         found = {None: single} if single is not None and single.summary.get("variant") is None \
             else {v: r for v in self.variants if v is not None

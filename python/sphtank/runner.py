@@ -1,6 +1,8 @@
 """The run loop: libsph takes many steps per call and hands control back only
 where something must happen (gauge samples, outputs, checkpoints, or every
 step for an absorbing paddle's feedback)."""
+from __future__ import annotations
+
 import json
 import math
 import os
@@ -10,14 +12,19 @@ import sys
 import threading
 import time as wallclock
 import warnings
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import output
 from ._lib import SphError, SphNoFluidError
 from .sim import Simulation, set_threads
 from .validate import positive
 from .wavemaker import AbsorbingController, DrivenController
+
+if TYPE_CHECKING:
+    from .scene import Built
 
 CHECKPOINT = "checkpoint.h5"
 #: The run's summary, written by the case once the run has finished.
@@ -33,9 +40,19 @@ class MachWarning(UserWarning):
 
 class RunInterrupted(Exception):
     """The run stopped early (SIGINT, SIGTERM or the wall-time limit) after
-    writing its checkpoint; continue it with `sphtank run --resume out_dir`."""
+    writing its checkpoint; continue it with `sphtank run --resume out_dir`.
 
-    def __init__(self, out_dir, time, reason):
+    Parameters
+    ----------
+    out_dir : str
+        The run's folder, which holds the checkpoint.
+    time : float
+        The simulated time reached [s].
+    reason : str
+        What stopped it.
+    """
+
+    def __init__(self, out_dir: str, time: float, reason: str):
         self.out_dir, self.time, self.reason = out_dir, time, reason
         super().__init__(f"interrupted by {reason} at t = {time:.4f} s; checkpoint written "
                          f"to {os.path.join(out_dir, CHECKPOINT)}; continue with "
@@ -43,22 +60,56 @@ class RunInterrupted(Exception):
 
 
 class RunResult:
-    def __init__(self, out_dir, header, table, info, sim):
+    """What a finished run gives: its gauge table and its summary.
+
+    Parameters
+    ----------
+    out_dir : str
+        The run's folder.
+    header : list of str
+        gauges.csv's column names, with units.
+    table : array_like
+        The gauge samples, one row per sample time.
+    info : dict
+        The run's summary (what run.json holds).
+    sim : Simulation
+        The simulation at the end of the run.
+    """
+
+    def __init__(self, out_dir: str, header: list, table: ArrayLike, info: dict,
+                 sim: "Simulation"):
         self.out_dir = out_dir
         self.header = header
         self.table = np.asarray(table, dtype=float).reshape(-1, len(header))
         self.info = info
         self.sim = sim
 
-    def column(self, name):
-        """Gauge column by header name (with or without the unit)."""
+    def column(self, name: str) -> np.ndarray:
+        """One gauge column.
+
+        Parameters
+        ----------
+        name : str
+            The column's header, with or without its unit (``"eta_x2.00"``).
+
+        Returns
+        -------
+        numpy.ndarray
+            The samples.
+
+        Raises
+        ------
+        KeyError
+            If there is no such column; the message lists the columns.
+        """
         for i, h in enumerate(self.header):
             if h == name or h.split(" [")[0] == name:
                 return self.table[:, i]
         raise KeyError(f"no column {name!r}; columns are {', '.join(self.header)}")
 
     @property
-    def t(self):
+    def t(self) -> np.ndarray:
+        """The sample times [s]."""
         return self.table[:, 0]
 
 
@@ -170,19 +221,44 @@ def _duration(seconds):
 
 
 class Runner:
-    """Runs a built scene into out_dir.
+    """Runs a built scene into a folder.
 
-    output_every: ParaView output interval [s] (None: start and end only);
-    gauge_every: gauge sampling interval [s]; checkpoint_every: [s] of
-    simulated time (a checkpoint is always written at the end); max_wall:
-    wall-clock limit [s] after which the run checkpoints and raises
-    RunInterrupted, as it does on SIGINT and SIGTERM."""
+    Parameters
+    ----------
+    built : Built
+        What :meth:`Scene.build` returns.
+    out_dir : str
+        The output folder (gauges.csv, run.json, ParaView files, checkpoint).
+    t_end : float
+        Simulated time to reach [s].
+    output_every : float, optional
+        ParaView output interval [s]; start and end only by default.
+    gauge_every : float
+        Gauge sampling interval [s].
+    checkpoint_every : float, optional
+        Checkpoint interval in simulated time [s]; a checkpoint is always
+        written at the end.
+    progress : bool
+        Print progress (a bar on a terminal, a line every 10% otherwise).
+    label : str
+        The progress line's name.
+    meta : dict, optional
+        Kept in the checkpoint and in run.json.
+    threads : int, optional
+        OpenMP threads; all cores by default.
+    max_wall : float, optional
+        Wall-clock limit [s] after which the run checkpoints and raises
+        :class:`RunInterrupted`, as it does on SIGINT and SIGTERM.
+    on_start : callable, optional
+        Called once a new run has removed the summary of the run it replaces,
+        so that files describing that run can follow.
+    """
 
-    def __init__(self, built, out_dir, t_end, output_every=None, gauge_every=0.02,
-                 checkpoint_every=None, progress=True, label="run", meta=None, threads=None,
-                 max_wall=None, on_start=None):
-        """on_start: called once a new run has removed the summary of the
-        run it replaces, so that files describing that run can follow."""
+    def __init__(self, built: "Built", out_dir: str, t_end: float,
+                 output_every: float | None = None, gauge_every: float = 0.02,
+                 checkpoint_every: float | None = None, progress: bool = True,
+                 label: str = "run", meta: dict | None = None, threads: int | None = None,
+                 max_wall: float | None = None, on_start: Callable[[], None] | None = None):
         t_end = positive("t_end", t_end)
         for name, v in (("output_every", output_every), ("gauge_every", gauge_every),
                         ("checkpoint_every", checkpoint_every), ("max_wall", max_wall)):
@@ -295,20 +371,45 @@ class Runner:
             "t_to_s": sim.time, "steps": steps, "wall_s": wall,
             "ns_per_particle_step_wall": 1e9 * wall / max(steps * sim.stats()["n"], 1)}]
 
-    def checkpoint(self):
+    def checkpoint(self) -> None:
+        """Writes the checkpoint now (libsph's state and the runner's)."""
         meta = dict(self.meta, runner=self._state(), t_end=self.t_end,
                     scene=_fingerprint(self.built))
         self.sim.write_checkpoint(os.path.join(self.out_dir, CHECKPOINT), json.dumps(meta))
 
     @staticmethod
-    def read_meta(out_dir):
+    def read_meta(out_dir: str) -> tuple["Simulation", dict]:
+        """Reads a run's checkpoint.
+
+        Parameters
+        ----------
+        out_dir : str
+            The run's folder.
+
+        Returns
+        -------
+        sim : Simulation
+            The simulation as checkpointed.
+        meta : dict
+            The runner's saved state, for :meth:`run`'s resume.
+        """
         sim, meta = Simulation.from_checkpoint(os.path.join(out_dir, CHECKPOINT))
         return sim, json.loads(meta)
 
     # --- the loop -----------------------------------------------------------------
-    def prepare(self, resume=None):
-        """Creates (or adopts the resumed) simulation and the paddle
-        controllers; returns the saved runner state (None for a new run)."""
+    def prepare(self, resume: tuple["Simulation", dict] | None = None) -> dict | None:
+        """Creates (or adopts the resumed) simulation and the paddle controllers.
+
+        Parameters
+        ----------
+        resume : (Simulation, dict), optional
+            What :meth:`read_meta` returns; a new run by default.
+
+        Returns
+        -------
+        dict or None
+            The saved runner state; None for a new run.
+        """
         b = self.built
         if resume is None:
             self.sim = self._create()
@@ -336,9 +437,21 @@ class Runner:
         self._fb_probes = [c.p.x + 2.0 * _smoothing(b) for c in self.ctl]
         return st
 
-    def run(self, resume=None):
-        """Runs (or, with resume=(sim, meta) from read_meta, continues) to t_end.
-        The output folder is locked meanwhile: a second run into it is refused."""
+    def run(self, resume: tuple["Simulation", dict] | None = None) -> RunResult:
+        """Runs, or continues, to t_end.
+
+        The output folder is locked meanwhile: a second run into it is refused.
+
+        Parameters
+        ----------
+        resume : (Simulation, dict), optional
+            What :meth:`read_meta` returns, to continue a checkpointed run.
+
+        Returns
+        -------
+        RunResult
+            The gauges and summary.
+        """
         with output.FolderLock(self.out_dir):
             return self._run(resume)
 
@@ -442,7 +555,7 @@ class Runner:
         while self.sim.time < t_next - 1e-9 and not self._should_stop():
             self.feedback_step()
 
-    def feedback_step(self):
+    def feedback_step(self) -> None:
         """One step with the absorbing paddles' velocities from Eq. 26: one call
         into libsph sets them, steps and reads the face elevations that the
         next step's command needs."""

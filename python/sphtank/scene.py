@@ -12,14 +12,19 @@ Coordinates: x along the flume, z up, the bed at z = bed. The fluid sits on
 the lattice ((i + 1/2) dx, (j + 1/2) dx) from (x0, bed); walls are layers of
 boundary particles behind each surface, as many as the kernel reaches
 (Scene.wall_layers, geometry.layers)."""
+from __future__ import annotations
+
 import math
+from typing import Callable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import geometry, sound
 from .validate import integer, number, positive
 from .sim import BOUNDARY, FLUID, MOVING, make_config, wall_layers as layers_needed
-from .wavemaker import Paddle
+from .signals import FocusedWave, IrregularWave, PaddleSeries, SolitaryWave, SurfaceSeries
+from .wavemaker import Paddle, RegularWave
 
 #: Physics options of a scene and their defaults: the reference paper's model
 #: (Wendland, laminar + SPS, MLS every 30 steps), with h = 1.98 dx (coefh 1.4;
@@ -74,12 +79,32 @@ class Built:
 
 
 class Scene:
-    def __init__(self, dx, depth, g=9.81, bed=0.0, name="scene", wall_layers=None):
-        """dx is rounded to the nearest spacing that fits the depth a whole
-        number of times, so that the lattice fills the water exactly (e.g.
-        0.008 m in 0.45 m becomes 0.45 / 56 = 0.0080357 m). Walls get as many
-        boundary layers as the kernel reaches into (`wall_layers`, by default
-        from coefh: 2 at coefh 1, 4 at coefh 1.5); fewer are refused."""
+    """A 2-D flume: tank, solids, water, paddles, damping zones and measurements.
+
+    Every method that adds something returns the scene, so calls chain; each
+    checks its arguments and raises ValueError naming a bad one.
+
+    Parameters
+    ----------
+    dx : float
+        Particle spacing [m]; rounded to the nearest spacing that fits the
+        depth a whole number of times, so that the lattice fills the water
+        exactly (0.008 m in 0.45 m becomes 0.45 / 56 = 0.0080357 m).
+    depth : float
+        Still-water depth [m].
+    g : float
+        Gravity [m/s2].
+    bed : float
+        Height of the bed [m].
+    name : str
+        The scene's name (in run.json).
+    wall_layers : int, optional
+        Boundary layers behind each wall; by default as many as the kernel
+        reaches into (2 at coefh 1, 4 at coefh 1.5); fewer are refused.
+    """
+
+    def __init__(self, dx: float, depth: float, g: float = 9.81, bed: float = 0.0,
+                 name: str = "scene", wall_layers: int | None = None):
         self.dx_requested = positive("dx", dx)
         self.depth = positive("depth", depth)
         if self.depth / self.dx_requested > MAX_PARTICLES:
@@ -106,7 +131,7 @@ class Scene:
         self.measures = []  # structures.py: overtopping, forces, pressures, run-up
 
     @property
-    def wall_layers(self):
+    def wall_layers(self) -> int:
         """Boundary layers behind each wall: all that lie within the kernel
         support 2h of the first fluid layer (libsph's sph_config_wall_layers);
         a shallower wall cuts the kernel off and pushes the fluid."""
@@ -120,10 +145,26 @@ class Scene:
         return self._wall_layers
 
     # --- geometry -----------------------------------------------------------
-    def tank(self, length, height, x0=0.0, left_wall=True, right_wall=True):
-        """Bed from x0 to x0 + length with vertical walls of the given height
-        (a paddle at x0 replaces the left wall). The length is rounded to a
-        whole number of spacings."""
+    def tank(self, length: float, height: float, x0: float = 0.0, left_wall: bool = True,
+             right_wall: bool = True) -> Scene:
+        """The tank: a bed with vertical walls.
+
+        Parameters
+        ----------
+        length : float
+            Bed length [m], rounded to a whole number of spacings.
+        height : float
+            Wall height above the bed [m], at least the depth.
+        x0 : float
+            Left end of the bed [m].
+        left_wall, right_wall : bool
+            Whether each end has a wall (a paddle at x0 replaces the left one).
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         length = positive("tank length", length)
         height = positive("tank height", height)
         x0 = number("tank x0", x0)
@@ -140,15 +181,28 @@ class Scene:
         return self
 
     @property
-    def length(self):
+    def length(self) -> float:
         """Length of the tank after rounding to whole spacings [m]."""
         if self._tank is None:
             raise ValueError("the scene has no tank yet")
         return self._tank["x1"] - self._tank["x0"]
 
-    def solid(self, vertices, name=None):
-        """A solid structure (slope, dike, breakwater) given by its outline;
-        edges on the bed are not exposed to the fluid."""
+    def solid(self, vertices: ArrayLike, name: str | None = None) -> Scene:
+        """A solid structure (slope, dike, breakwater) given by its outline.
+
+        Parameters
+        ----------
+        vertices : array_like
+            The outline's (x, z) vertices [m], at least 3; edges on the bed are
+            not exposed to the fluid.
+        name : str, optional
+            The name :meth:`force` and :meth:`runup` refer to; solidN by default.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         what = f"solid {name}" if name else "solid"
         poly = _vertices(vertices, what)
         if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
@@ -160,9 +214,22 @@ class Scene:
         self._solids.append({"poly": poly, "name": name or f"solid{len(self._solids)}"})
         return self
 
-    def fill(self, level=None, x0=None, x1=None):
-        """Fluid everywhere in the tank below level (default: still-water
-        level), around any solids."""
+    def fill(self, level: float | None = None, x0: float | None = None,
+             x1: float | None = None) -> Scene:
+        """Fluid everywhere in the tank below a level, around any solids.
+
+        Parameters
+        ----------
+        level : float, optional
+            The water's surface [m]; the still-water level by default.
+        x0, x1 : float, optional
+            Fill only between these x [m]; the whole tank by default.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         level = self.level if level is None else number("fill level", level)
         if level <= self.bed:
             raise ValueError(f"fill level {level:g} m must be above the bed z = {self.bed:g} m")
@@ -171,7 +238,19 @@ class Scene:
         self._fluids.append({"type": "fill", "level": level, "x0": x0, "x1": x1})
         return self
 
-    def fluid_box(self, x0, z0, x1, z1):
+    def fluid_box(self, x0: float, z0: float, x1: float, z1: float) -> Scene:
+        """A rectangle of fluid (a dam-break column, a pool).
+
+        Parameters
+        ----------
+        x0, z0, x1, z1 : float
+            Lower-left and upper-right corners [m].
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         x0, z0 = number("fluid box x0", x0), number("fluid box z0", z0)
         x1, z1 = number("fluid box x1", x1), number("fluid box z1", z1)
         if not (x1 > x0 and z1 > z0):
@@ -179,7 +258,19 @@ class Scene:
         self._fluids.append({"type": "box", "box": (float(x0), float(z0), float(x1), float(z1))})
         return self
 
-    def fluid_polygon(self, vertices):
+    def fluid_polygon(self, vertices: ArrayLike) -> Scene:
+        """A polygon of fluid.
+
+        Parameters
+        ----------
+        vertices : array_like
+            Its (x, z) vertices [m], at least 3.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         poly = _vertices(vertices, "fluid polygon")
         if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
             raise ValueError("fluid polygon needs at least 3 (x, z) vertices")
@@ -197,19 +288,90 @@ class Scene:
         self.paddles.append(p)
         return p
 
-    def piston(self, wave=None, x=None, top=None, **kw):
-        """A piston paddle at x (default: the tank's left end). Keywords:
-        absorbing, gain, feedback_every, drift_time, ramp_periods."""
-        return self._add_paddle("piston", wave, x, top, **kw)
+    def piston(self, wave: RegularWave | IrregularWave | FocusedWave | SolitaryWave | PaddleSeries | SurfaceSeries | None = None,
+               x: float | None = None, top: float | None = None, absorbing: bool = False,
+               gain: str = "exact", feedback_every: int = 1, drift_time: float | None = None,
+               ramp_periods: float = 2.0) -> Paddle:
+        """A piston paddle.
 
-    def flap(self, wave=None, x=None, top=None, hinge_z=None, **kw):
-        """A flap paddle hinged at (x, hinge_z) (default: on the bed)."""
-        return self._add_paddle("flap", wave, x, top, hinge_z=hinge_z, **kw)
+        Parameters
+        ----------
+        wave : RegularWave, IrregularWave, FocusedWave, SolitaryWave, PaddleSeries or SurfaceSeries, optional
+            What it makes; a paddle at rest by default.
+        x : float, optional
+            Its face [m]; the tank's left end by default.
+        top : float, optional
+            Its height above the bed [m]; the tank's by default.
+        absorbing : bool
+            Absorb the waves coming back (Eq. 26, from the elevation at its
+            face).
+        gain : {"exact", "long_wave"}
+            The absorption gain: Eq. 26's omega / C0 or sqrt(g / h).
+        feedback_every : int
+            Steps between feedback updates.
+        drift_time : float, optional
+            Time scale [s] of the correction that keeps the mean position near
+            zero; 3 periods by default, 0 turns it off.
+        ramp_periods : float
+            The start-up ramp, in wave periods.
 
-    def damping_zone(self, x_start, x_end, alpha=2.0, tau=0.2):
-        """Eq. 27 zone from x_start (no damping) to x_end (velocity zero);
-        tau is the relaxation time of the rate form (see libsph damping.h);
-        tau=0 applies the paper's factor literally, once per step."""
+        Returns
+        -------
+        Paddle
+            The paddle.
+        """
+        return self._add_paddle("piston", wave, x, top, absorbing=absorbing, gain=gain,
+                                feedback_every=feedback_every, drift_time=drift_time,
+                                ramp_periods=ramp_periods)
+
+    def flap(self, wave: RegularWave | None = None, x: float | None = None,
+             top: float | None = None, hinge_z: float | None = None,
+             ramp_periods: float = 2.0) -> Paddle:
+        """A flap paddle hinged at (x, hinge_z).
+
+        Parameters
+        ----------
+        wave : RegularWave, optional
+            What it makes; a paddle at rest by default.
+        x : float, optional
+            Its face at rest [m]; the tank's left end by default.
+        top : float, optional
+            Its height above the bed [m]; the tank's by default.
+        hinge_z : float, optional
+            Height of the hinge [m]; the bed by default.
+        ramp_periods : float
+            The start-up ramp, in wave periods.
+
+        Returns
+        -------
+        Paddle
+            The paddle.
+        """
+        return self._add_paddle("flap", wave, x, top, hinge_z=hinge_z,
+                                ramp_periods=ramp_periods)
+
+    def damping_zone(self, x_start: float, x_end: float, alpha: float = 2.0,
+                     tau: float = 0.2) -> Scene:
+        """A damping zone (Eq. 27) that takes the waves' energy out.
+
+        Parameters
+        ----------
+        x_start : float
+            Where damping starts [m].
+        x_end : float
+            Where the velocity is brought to zero [m] (on either side of
+            x_start).
+        alpha : float
+            Eq. 27's strength.
+        tau : float
+            Relaxation time [s] of the rate form; 0 applies the paper's factor
+            literally, once per step.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         x_start = number("damping zone x_start", x_start)
         x_end = number("damping zone x_end", x_end)
         if x_start == x_end:
@@ -220,70 +382,185 @@ class Scene:
                            "alpha": float(alpha), "tau": float(tau)})
         return self
 
-    def gauge(self, x, name=None):
-        """Free-surface elevation gauge at x (column eta_x{x:.2f} [m])."""
+    def gauge(self, x: float, name: str | None = None) -> Scene:
+        """A free-surface elevation gauge.
+
+        Parameters
+        ----------
+        x : float
+            Its position [m].
+        name : str, optional
+            Its gauges.csv column [m]; ``eta_x{x:.2f}`` by default.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         x = number("gauge x", x)
         name = str(name) if name else f"eta_x{x:.2f}"
         _column_name("gauge", name)
         self.gauges.append({"x": x, "name": name})
         return self
 
-    def probe(self, x, z):
-        """Pressure and velocity probe at (x, z)."""
+    def probe(self, x: float, z: float) -> Scene:
+        """A pressure and velocity probe in the water.
+
+        Parameters
+        ----------
+        x, z : float
+            Its position [m]; columns ``p_x{x:.2f}_z{z:.2f}`` [Pa], ``u_...``
+            and ``w_...`` [m/s].
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         x, z = number("probe x", x), number("probe z", z)
         self.probes.append({"x": x, "z": z, "tag": f"x{x:.2f}_z{z:.2f}"})
         return self
 
-    def overtopping(self, x, z_min=None, z_max=None, name=None):
-        """Volume of water that crosses the vertical section at x between
-        z_min and z_max (default: the whole height) per metre of width:
-        columns `{name}_volume [m3/m]` (cumulative) and `{name}_q [m3/s/m]`
-        (mean discharge since the previous sample)."""
+    def overtopping(self, x: float, z_min: float | None = None, z_max: float | None = None,
+                    name: str | None = None) -> Scene:
+        """The water that crosses a vertical section, per metre of width.
+
+        Parameters
+        ----------
+        x : float
+            The section [m].
+        z_min, z_max : float, optional
+            Its extent [m]; the whole height by default.
+        name : str, optional
+            Columns ``{name}_volume`` [m3/m] (cumulative) and ``{name}_q``
+            [m3/s/m] (mean discharge since the previous sample).
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         from .structures import Overtopping
         self.measures.append(Overtopping(x, z_min, z_max, name))
         return self
 
-    def force(self, solid, about=None, name=None):
-        """Horizontal and vertical force per metre [N/m] of the water's
-        pressure on the solid of that name, and its moment about the point
-        `about` (default the solid's lowest seaward vertex) [N m/m],
-        counter-clockwise positive: columns `force_{name}_x`, `_z`,
-        `moment_{name}`."""
+    def force(self, solid: str, about: tuple[float, float] | None = None,
+              name: str | None = None) -> Scene:
+        """The water's force and moment on a solid, per metre of width.
+
+        Parameters
+        ----------
+        solid : str
+            The solid's name (:meth:`solid`).
+        about : (float, float), optional
+            The moment's point [m]; the solid's lowest seaward vertex by default.
+        name : str, optional
+            Columns ``force_{name}_x``, ``force_{name}_z`` [N/m] and
+            ``moment_{name}`` [N m/m], counter-clockwise positive.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         from .structures import Force
         self.measures.append(Force(solid, about, name))
         return self
 
-    def pressure_sensor(self, x, z, name=None):
-        """Pressure on a wall face at (x, z) as a flush transducer reads it
-        [Pa]: column `pressure_{name}`."""
+    def pressure_sensor(self, x: float, z: float, name: str | None = None) -> Scene:
+        """The pressure on a wall face as a flush transducer reads it.
+
+        Parameters
+        ----------
+        x, z : float
+            A point on the face [m].
+        name : str, optional
+            Column ``pressure_{name}`` [Pa].
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         from .structures import PressureSensor
         self.measures.append(PressureSensor(x, z, name))
         return self
 
-    def runup(self, solid, layer=None, name=None):
-        """Run-up on a solid's face: the highest point where the water lies
-        within `layer` of the face (default 2 dx, like a run-up wire 2 dx
-        above a slope), above the still-water level [m]: column
-        `runup_{name}`."""
+    def runup(self, solid: str, layer: float | None = None, name: str | None = None) -> Scene:
+        """Run-up on a solid's face: the highest wet point above still water.
+
+        Parameters
+        ----------
+        solid : str
+            The solid's name (:meth:`solid`).
+        layer : float, optional
+            The face counts as wet where water lies within this distance of it
+            [m] (a run-up wire above the slope); 2 dx by default.
+        name : str, optional
+            Column ``runup_{name}`` [m].
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         from .structures import Runup
         self.measures.append(Runup(solid, layer, name))
         return self
 
-    def initial_velocity(self, fn):
-        """fn(x, z) -> (u, w) arrays: the fluid's velocity at t = 0."""
+    def initial_velocity(self, fn: Callable) -> Scene:
+        """The fluid's velocity at t = 0.
+
+        Parameters
+        ----------
+        fn : callable
+            fn(x, z) -> (u, w), on arrays [m] -> [m/s].
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         if not callable(fn):
             raise ValueError(f"initial_velocity {fn!r} must be a function of (x, z)")
         self._velocity = fn
         return self
 
-    def sampler(self, column, fn):
-        """Records fn(sim) into the gauge table under column (with its unit,
-        e.g. "x_front [m]") at every gauge sample."""
+    def sampler(self, column: str, fn: Callable) -> Scene:
+        """A quantity of your own, recorded at every gauge sample.
+
+        Parameters
+        ----------
+        column : str
+            Its gauges.csv column, with its unit (``"x_front [m]"``).
+        fn : callable
+            fn(sim) -> float, given the :class:`Simulation`.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         self.samplers.append((column, fn))
         return self
 
-    def physics(self, **options):
-        """Physics options (see DEFAULT_PHYSICS); dt is "cfl" or a fixed step."""
+    def physics(self, **options) -> Scene:
+        """Sets physics options; docs/guide.md lists them with their accuracy and cost.
+
+        Parameters
+        ----------
+        **options
+            kernel ("wendland", "cubic"), coefh, viscosity ("laminar",
+            "artificial"), alpha, nu, sps, xsph, delta, filter ("mls",
+            "shepard", "none"), filter_period, dt ("cfl" or a fixed step [s]),
+            cfl, coefsound ("auto" or a number), boundary ("extrapolated",
+            "dynamic"), no_penetration; DEFAULT_PHYSICS holds the defaults.
+
+        Returns
+        -------
+        Scene
+            This scene.
+        """
         for key, value in options.items():
             if key not in DEFAULT_PHYSICS:
                 raise ValueError(f"unknown physics option {key!r}; options are "
@@ -380,9 +657,19 @@ class Scene:
         kept, index = geometry.dedup(np.vstack(pts), 0.5 * dx, return_index=True)
         return kept, np.concatenate(labels)[index]
 
-    def build(self):
-        """Checks the scene and places its particles; raises ValueError with a
-        message naming the bad input."""
+    def build(self) -> Built:
+        """Checks the scene and places its particles.
+
+        Returns
+        -------
+        Built
+            The particles and everything :class:`Runner` needs.
+
+        Raises
+        ------
+        ValueError
+            Naming the bad input.
+        """
         dx = self.dx
         if self._tank is None:
             raise ValueError("the scene has no tank: call scene.tank(length, height)")
@@ -510,15 +797,25 @@ class Scene:
             cfg["dt"] = float(o["dt"])
         return cfg
 
-    def preview(self, out_dir):
-        """Writes the initial particles (preview.pvd) and a picture of the
-        layout (preview.png: gauges, probes, damping zones, solids, the
-        paddles' stroke) into out_dir without running; returns the PNG's
-        path."""
+    def preview(self, out_dir: str) -> str:
+        """Writes the initial particles and a picture of the layout, without running.
+
+        Parameters
+        ----------
+        out_dir : str
+            Gets preview.pvd and preview.png (gauges, probes, damping zones,
+            solids and the paddles' stroke marked).
+
+        Returns
+        -------
+        str
+            The PNG's path.
+        """
         from . import preview
         return preview.write(self.build(), out_dir)
 
-    def describe(self):
+    def describe(self) -> dict:
+        """The scene as run.json records it."""
         return {
             "name": self.name, "dx_m": self.dx, "dx_requested_m": self.dx_requested,
             "depth_m": self.depth, "bed_m": self.bed,

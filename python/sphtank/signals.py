@@ -7,10 +7,14 @@ paddle face eta(t) and the piston's displacement X(t) and velocity U(t).
 Components are linear waves, each turned into paddle motion by the piston's
 Biesel transfer function C0(kh) of its own frequency (the paper's Eq. 21).
 The paddle follows X(t) by its velocity, one step at a time (runner.py)."""
+from __future__ import annotations
+
 import math
+import os
 import warnings
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import waves
 from .validate import integer, number, positive
@@ -122,20 +126,36 @@ class _Components:
 
 
 class IrregularWave(_Components):
-    """An irregular sea of significant height hs [m] and peak period tp [s].
+    """An irregular sea from a JONSWAP or Pierson-Moskowitz spectrum.
 
-    spectrum: "jonswap" (peak enhancement gamma, sigma 0.07 / 0.09 either side
-    of the peak) or "pm" (Pierson-Moskowitz), both scaled so that
-    4 sqrt(m0) = hs over the band. n components at equally spaced
-    frequencies from f_min to f_max (default 0.5 fp to 3 fp), at whole
-    multiples of their spacing df; each has the
-    amplitude sqrt(2 S(f) df) and a phase drawn uniformly from [0, 2 pi) by
-    numpy's default generator seeded with seed ("random phase" method: the
-    signal is deterministic for a seed and repeats after 1/df). Optional
-    second-order bound long waves are not included."""
+    n components at equally spaced frequencies, at whole multiples of their
+    spacing df; each has the amplitude sqrt(2 S(f) df) and a phase drawn
+    uniformly from [0, 2 pi) by numpy's default generator seeded with seed
+    (the "random phase" method: the signal is deterministic for a seed and
+    repeats after 1/df). Second-order bound long waves are not included.
 
-    def __init__(self, hs, tp, spectrum="jonswap", gamma=3.3, seed=0, n=200, f_min=None,
-                 f_max=None):
+    Parameters
+    ----------
+    hs : float
+        Significant height 4 sqrt(m0) over the band [m].
+    tp : float
+        Peak period [s].
+    spectrum : {"jonswap", "pm"}
+        JONSWAP (peak enhancement gamma, sigma 0.07 / 0.09 either side of the
+        peak) or Pierson-Moskowitz.
+    gamma : float
+        JONSWAP's peak enhancement.
+    seed : int
+        Seed of the phases.
+    n : int
+        Number of components.
+    f_min, f_max : float, optional
+        The band [Hz]; 0.5 fp to 3 fp by default.
+    """
+
+    def __init__(self, hs: float, tp: float, spectrum: str = "jonswap", gamma: float = 3.3,
+                 seed: int = 0, n: int = 200, f_min: float | None = None,
+                 f_max: float | None = None):
         self.hs = positive("hs", hs, hi=100.0)
         self.seed = integer("seed", seed, 0, 2**63 - 1)
         f = self._band(tp, spectrum, gamma, n, f_min, f_max)
@@ -148,8 +168,19 @@ class IrregularWave(_Components):
     def _shape(self, f):
         return _spectrum_shape(f, self.tp, self.spectrum, self.gamma)
 
-    def density(self, f):
-        """Target spectral density S(f) [m^2/Hz], normalised over the band."""
+    def density(self, f: ArrayLike) -> np.ndarray:
+        """The target spectral density, normalised over the band.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies [Hz].
+
+        Returns
+        -------
+        numpy.ndarray
+            S(f) [m2/Hz].
+        """
         fb = (self._i0 + 1 + np.arange(self.n)) * self.df
         m0 = float(np.sum(self._shape(fb)) * self.df)
         return (self.hs / 4.0) ** 2 / m0 * self._shape(np.asarray(f, dtype=float))
@@ -171,19 +202,38 @@ class IrregularWave(_Components):
 
 
 class FocusedWave(_Components):
-    """A focused wave group of the NewWave type: crest amplitude a [m] (the
-    elevation at the focus, in linear theory) reached at distance x_focus [m]
-    from the paddle at time t_focus [s]. The components' amplitudes follow
-    the spectrum's shape (JONSWAP with gamma, or "pm") of peak period tp,
+    """A focused wave group of the NewWave type.
+
+    The components' amplitudes follow the spectrum's shape,
     a_i = a S(f_i) / sum S(f_j), so that they add up to a, and their phases
     phi_i = k_i x_focus - omega_i t_focus put every crest at the focus
-    together; n components at whole multiples of df between f_min and f_max
-    (default 0.5 fp to 3 fp). The signal repeats after 1 / df, which must
-    exceed twice t_focus; the group is quiet at the start if t_focus is a
-    few group-travel times past the paddle."""
+    together. The signal repeats after 1 / df, which must exceed twice
+    t_focus; the group is quiet at the start if t_focus is a few
+    group-travel times past the paddle.
 
-    def __init__(self, amplitude, tp, x_focus, t_focus, spectrum="jonswap", gamma=3.3, n=100,
-                 f_min=None, f_max=None):
+    Parameters
+    ----------
+    amplitude : float
+        Crest amplitude a at the focus, in linear theory [m].
+    tp : float
+        Peak period of the spectrum's shape [s].
+    x_focus : float
+        Distance of the focus from the paddle [m].
+    t_focus : float
+        Time of the focus [s].
+    spectrum : {"jonswap", "pm"}
+        The shape of the amplitudes.
+    gamma : float
+        JONSWAP's peak enhancement.
+    n : int
+        Number of components, at whole multiples of df.
+    f_min, f_max : float, optional
+        The band [Hz]; 0.5 fp to 3 fp by default.
+    """
+
+    def __init__(self, amplitude: float, tp: float, x_focus: float, t_focus: float,
+                 spectrum: str = "jonswap", gamma: float = 3.3, n: int = 100,
+                 f_min: float | None = None, f_max: float | None = None):
         self.a = positive("focused wave amplitude", amplitude, hi=100.0)
         self.x_focus = positive("x_focus", x_focus, hi=1e6)
         self.t_focus = positive("t_focus", t_focus, hi=1e6)
@@ -219,14 +269,22 @@ class FocusedWave(_Components):
 
 
 class SolitaryWave:
-    """A solitary wave of height H [m] made by a piston after Goring (1978):
-    the paddle moves with the water's depth-mean velocity under the wave,
-    dX/dt = c eta / (d + eta), eta = H sech^2(k (c t - X - x0)), with
-    k = sqrt(3 H / (4 d^3)) and c = sqrt(g (d + H)). The crest passes the
-    paddle's neutral position at t = t_crest (default: when eta at the paddle
-    has grown from 2e-4 H)."""
+    """A solitary wave made by a piston after Goring (1978).
 
-    def __init__(self, height, t_crest=None):
+    The paddle moves with the water's depth-mean velocity under the wave,
+    dX/dt = c eta / (d + eta), eta = H sech^2(k (c t - X - x0)), with
+    k = sqrt(3 H / (4 d^3)) and c = sqrt(g (d + H)).
+
+    Parameters
+    ----------
+    height : float
+        Wave height H [m].
+    t_crest : float, optional
+        When the crest passes the paddle's neutral position [s]; by default
+        when eta at the paddle has grown from 2e-4 H.
+    """
+
+    def __init__(self, height: float, t_crest: float | None = None):
         self.height = positive("solitary wave height", height, hi=100.0)
         self.t_crest = t_crest
 
@@ -293,10 +351,19 @@ class SolitaryWave:
 
 
 class PaddleSeries:
-    """A piston displacement time series X(t) [m], as a laboratory paddle file
-    gives it; linearly interpolated, held at its last value after its end."""
+    """A piston displacement time series, as a laboratory paddle file gives it.
 
-    def __init__(self, t, x):
+    Linearly interpolated, held at its last value after its end.
+
+    Parameters
+    ----------
+    t : array_like
+        Increasing times [s].
+    x : array_like
+        Displacements [m]; taken relative to the first.
+    """
+
+    def __init__(self, t: ArrayLike, x: ArrayLike):
         t = np.asarray(t, dtype=float)
         x = np.asarray(x, dtype=float)
         if t.ndim != 1 or t.shape != x.shape or t.size < 2:
@@ -309,8 +376,22 @@ class PaddleSeries:
         self.t, self.x = t, x - x[0]
 
     @classmethod
-    def from_csv(cls, path, t_column=0, x_column=1):
-        """Two columns (time [s], displacement [m]); a header line is skipped."""
+    def from_csv(cls, path: str | os.PathLike, t_column: int = 0,
+                 x_column: int = 1) -> "PaddleSeries":
+        """A paddle file of comma-separated columns; a header line is skipped.
+
+        Parameters
+        ----------
+        path : str or path-like
+            The file.
+        t_column, x_column : int
+            The columns of the time [s] and of the displacement [m].
+
+        Returns
+        -------
+        PaddleSeries
+            The series.
+        """
         try:
             data = np.genfromtxt(path, delimiter=",", skip_header=0, invalid_raise=True)
         except (OSError, ValueError) as e:
@@ -342,7 +423,7 @@ class PaddleSeries:
         return np.where((t >= self.t[0]) & (t < self.t[-1]), slope[i], 0.0)
 
     def elevation(self, t, ramp=0.0):
-        """Not known from a displacement file: zero (no absorption target)."""
+        # not known from a displacement file: zero (no absorption target)
         return np.zeros_like(np.atleast_1d(np.asarray(t, dtype=float)))
 
     def max_stroke(self):
@@ -357,12 +438,23 @@ class PaddleSeries:
 
 
 class SurfaceSeries(_Components):
-    """A target elevation eta(t) [m] at the paddle, turned into paddle motion
-    by the linear transfer function component by component (its FFT, by
-    scipy, over the band f_min..f_max; default 0.1 to 3 Hz). The series
-    repeats after its duration."""
+    """A target elevation at the paddle, turned into paddle motion.
 
-    def __init__(self, t, eta, f_min=0.1, f_max=3.0):
+    The linear transfer function is applied component by component (the
+    series' FFT, by scipy, over the band). The series repeats after its
+    duration.
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s], at a constant interval.
+    eta : array_like
+        Target elevation [m].
+    f_min, f_max : float
+        The band kept [Hz].
+    """
+
+    def __init__(self, t: ArrayLike, eta: ArrayLike, f_min: float = 0.1, f_max: float = 3.0):
         from scipy import fft
         t = np.asarray(t, dtype=float)
         eta = np.asarray(eta, dtype=float)

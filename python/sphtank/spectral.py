@@ -4,9 +4,13 @@ zero-crossing statistics (H1/3, Hmax, number of waves) and the separation of
 incident and reflected waves in frequency from three or more gauges (the
 least-squares method of Zelt & Skjelbreia 1992, which is Mansard & Funke's
 applied at every frequency). Re-exported by sphtank.analysis."""
+from __future__ import annotations
+
 import math
+from typing import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import waves
 
@@ -27,13 +31,31 @@ def _uniform(t, eta, t0, t1):
     return tu, np.interp(tu, t, eta), dt
 
 
-def spectrum(t, eta, t0=None, t1=None, segment=None, f_max=None):
-    """Welch spectrum of eta(t) over [t0, t1] (scipy.signal.welch, Hann
-    window, segments of `segment` seconds, default an eighth of the record,
-    half overlapping) and its parameters: hm0 = 4 sqrt(m0); tp the peak
-    period, from the spectrum weighted by S^4 (Read's fp, steadier than the
-    highest bin); tm_10 = m-1 / m0; tm01 = m0 / m1; tm02 = sqrt(m0 / m2).
-    Moments are integrated up to f_max (default: the Nyquist frequency)."""
+def spectrum(t: ArrayLike, eta: ArrayLike, t0: float | None = None, t1: float | None = None,
+             segment: float | None = None, f_max: float | None = None) -> dict:
+    """Welch spectrum of a record and its parameters.
+
+    scipy.signal.welch with a Hann window over half-overlapping segments.
+
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m]; resampled at the median interval.
+    t0, t1 : float, optional
+        The window analysed [s].
+    segment : float, optional
+        Segment length [s]; an eighth of the record by default.
+    f_max : float, optional
+        Moments are integrated up to it [Hz]; the Nyquist frequency by default.
+
+    Returns
+    -------
+    dict
+        ``f`` [Hz] and ``S`` [m2/Hz]; ``hm0`` = 4 sqrt(m0) [m]; ``tp`` the peak
+        period [s] from the spectrum weighted by S^4 (Read's fp, steadier than
+        the highest bin, which is ``tp_peak_bin``); ``tm_10`` = m-1 / m0,
+        ``tm01`` = m0 / m1, ``tm02`` = sqrt(m0 / m2) [s]; ``m0`` [m2].
+    """
     from scipy import integrate, signal
     tu, e, dt = _uniform(t, eta, t0, t1)
     n = tu.size
@@ -56,10 +78,24 @@ def spectrum(t, eta, t0=None, t1=None, segment=None, f_max=None):
             "tm01": m0 / m1, "tm02": math.sqrt(m0 / m2), "m0": m0}
 
 
-def wave_statistics(t, eta, t0=None, t1=None):
-    """Zero up-crossing statistics: number of waves, mean height, H1/3 (mean
-    of the highest third), H1/10, Hmax and the mean and significant (T1/3)
-    periods."""
+def wave_statistics(t: ArrayLike, eta: ArrayLike, t0: float | None = None,
+                    t1: float | None = None) -> dict:
+    """Zero up-crossing statistics of an irregular record.
+
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m].
+    t0, t1 : float, optional
+        The window analysed [s].
+
+    Returns
+    -------
+    dict
+        ``n_waves``; heights [m]: ``h_mean``, ``h_third`` (H1/3, the mean of
+        the highest third), ``h_tenth`` (H1/10), ``h_max``; periods [s]:
+        ``t_mean`` and ``t_third`` (T1/3).
+    """
     from .analysis import zero_crossing
     zc = zero_crossing(t, eta, t0, t1)
     h = np.asarray(zc["heights"])
@@ -74,18 +110,41 @@ def wave_statistics(t, eta, t0=None, t1=None):
             "t_mean": float(per.mean()), "t_third": float(per[order[:third]].mean())}
 
 
-def incident_reflected(t, records, xs, depth, t0=None, t1=None, f_band=None, g=waves.G):
-    """Incident and reflected waves of an irregular sea from gauges at xs
-    (three or more), waves travelling towards +x. At every frequency f of
-    the record's Fourier transform, the least-squares fit of
-    eta_j = A e^{-i k x_j} + B e^{+i k x_j} over the gauges (k from the
+def incident_reflected(t: ArrayLike, records: Sequence[ArrayLike], xs: Sequence[float],
+                       depth: float, t0: float | None = None, t1: float | None = None,
+                       f_band: tuple[float, float] | None = None, g: float = waves.G) -> dict:
+    """Incident and reflected waves of an irregular sea from three or more gauges.
+
+    At every frequency of the record's Fourier transform, the least-squares
+    fit of eta_j = A e^{-i k x_j} + B e^{+i k x_j} over the gauges (k from the
     dispersion relation) gives the incident and reflected amplitudes;
     frequencies where the gauge spacing is near a multiple of half a
     wavelength (the fit ill-conditioned) are left out.
 
-    Returns f, kr(f) = |B| / |A| (NaN where left out), the incident and
-    reflected spectra, hm0 of each over f_band (default the whole record) and
-    their ratio kr."""
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s] shared by the records.
+    records : sequence of array_like
+        Elevations [m], one record per gauge.
+    xs : sequence of float
+        Gauge positions [m]; the incident waves travel towards +x.
+    depth : float
+        Water depth [m].
+    t0, t1 : float, optional
+        The window analysed [s].
+    f_band : (float, float), optional
+        The band [Hz] of the heights and of ``kr``; the whole record by default.
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    dict
+        ``f`` [Hz]; ``kr_f`` = |B| / |A| (NaN where left out);
+        ``S_incident``, ``S_reflected`` [m2/Hz]; ``hm0_incident``,
+        ``hm0_reflected`` [m] over the band and their ratio ``kr``.
+    """
     from scipy import fft
     if len(records) < 3 or len(records) != len(xs):
         raise ValueError(f"incident/reflected separation needs three or more gauges with "

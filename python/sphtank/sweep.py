@@ -11,6 +11,8 @@ same settings is skipped, a point with a checkpoint is resumed from it, and a
 failing point is recorded with its error while the others go on. Results:
 sweep.csv (one row per point), sweep.json (the command, the versions, the
 grid) and sweep.png (each metric against the first swept parameter)."""
+from __future__ import annotations
+
 import itertools
 import json
 import math
@@ -148,14 +150,41 @@ def _row(point, status, summary, wall):
     return row
 
 
-def sweep(case, grid, out, client=None, workers=None, threads=1, options=None,
-          progress=True):
-    """Runs case over grid ({name: [values]}: every combination; or a list of
-    points, {name: value} dicts, for a family that is not a product) into
-    out/point_NNN_.../ and returns the table (a list of dicts, one per point,
-    in order). client: a dask.distributed Client (None: a local cluster of
-    `workers` processes, default the cores / threads); options: flags given
-    to every `sphtank run` ({"--dx": 0.05, "--t-end": 2.0, ...})."""
+def sweep(case: str, grid: dict | list, out: str, client: "Client | None" = None,
+          workers: int | None = None, threads: int = 1, options: dict | None = None,
+          progress: bool = True) -> list[dict]:
+    """Runs a case over a grid of parameters on Dask workers.
+
+    Each point runs into ``out/point_NNN_.../``; a point already finished there
+    is kept, so a sweep stopped half-way resumes.
+
+    Parameters
+    ----------
+    case : str
+        A case name or script path.
+    grid : dict or list of dict
+        {name: [values]} for every combination, or a list of {name: value}
+        points for a family that is not a product; ``variant`` names a case's
+        variant.
+    out : str
+        The sweep's folder (sweep.csv, sweep.json, sweep.png and the points).
+    client : distributed.Client, optional
+        Where the points run; by default a local cluster of `workers`
+        processes.
+    workers : int, optional
+        The local cluster's processes; the cores / threads by default.
+    threads : int
+        OpenMP threads per point.
+    options : dict, optional
+        Flags given to every `sphtank run` ({"--dx": 0.05, "--t-end": 2.0}).
+    progress : bool
+        Print a line per finished point.
+
+    Returns
+    -------
+    list of dict
+        One row per point, in order: its parameters, metrics and status.
+    """
     from distributed import Client, LocalCluster, as_completed
     from .cli import load_case
     c = load_case(case)

@@ -16,7 +16,15 @@ SIGNALS = (signals.IrregularWave, signals.FocusedWave, signals.SolitaryWave,
 
 @dataclass(frozen=True)
 class RegularWave:
-    """Target regular wave: height H [m] and period T [s]."""
+    """A regular wave, the target of a paddle.
+
+    Parameters
+    ----------
+    height : float
+        Wave height H [m].
+    period : float
+        Wave period T [s].
+    """
 
     height: float
     period: float
@@ -26,7 +34,8 @@ class RegularWave:
         positive("wave period", self.period, hi=1e4)
 
     @property
-    def omega(self):
+    def omega(self) -> float:
+        """Angular frequency 2 pi / T [rad/s]."""
         return 2.0 * math.pi / self.period
 
 

@@ -1,5 +1,7 @@
 """Linear wavemaker theory (paper Eq. 20-26): thin wrappers of libsph's
 GSL-based root finders and transfer functions."""
+from __future__ import annotations
+
 import math
 
 import numpy as np
@@ -25,47 +27,164 @@ def _wave(omega, depth, g):
     return number("omega", omega), number("depth", depth), number("g", g)
 
 
-def wave_number(omega, depth, g=G):
-    """k with omega^2 = g k tanh(k h) (Eq. 23)."""
+def wave_number(omega: float, depth: float, g: float = G) -> float:
+    """The progressive wave number k of omega^2 = g k tanh(k h) (Eq. 23).
+
+    Parameters
+    ----------
+    omega : float
+        Angular frequency [rad/s].
+    depth : float
+        Water depth [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    float
+        k [1/m].
+    """
     return _out(lib.sph_wave_number, *_wave(omega, depth, g))
 
 
-def evanescent_wave_numbers(omega, depth, n, g=G):
-    """k_1 .. k_n with omega^2 = -g k_m tan(k_m h) (Eq. 24)."""
+def evanescent_wave_numbers(omega: float, depth: float, n: int, g: float = G) -> np.ndarray:
+    """The evanescent wave numbers k_1 .. k_n of omega^2 = -g k_m tan(k_m h) (Eq. 24).
+
+    Parameters
+    ----------
+    omega : float
+        Angular frequency [rad/s].
+    depth : float
+        Water depth [m].
+    n : int
+        Number of modes, 1 to MAX_MODES.
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    numpy.ndarray
+        k_m [1/m].
+    """
     args = _wave(omega, depth, g)
     n = integer("n", n, 1, MAX_MODES)
     return np.array([_out(lib.sph_wave_evanescent_number, *args, m) for m in range(1, n + 1)])
 
 
-def piston_transfer(kh):
-    """C0 = wave amplitude / piston stroke amplitude (Eq. 21)."""
+def piston_transfer(kh: float) -> float:
+    """The piston's Biesel transfer C0 = wave amplitude / stroke amplitude (Eq. 21).
+
+    Parameters
+    ----------
+    kh : float
+        Relative depth k h.
+
+    Returns
+    -------
+    float
+        C0.
+    """
     return _out(lib.sph_wave_piston_transfer, number("kh", kh))
 
 
-def flap_transfer(kh):
-    """Wave amplitude / displacement amplitude at the still-water level of a
-    flap hinged at the bed."""
+def flap_transfer(kh: float) -> float:
+    """The transfer of a flap hinged at the bed.
+
+    Parameters
+    ----------
+    kh : float
+        Relative depth k h.
+
+    Returns
+    -------
+    float
+        Wave amplitude / displacement amplitude at the still-water level.
+    """
     return _out(lib.sph_wave_flap_transfer, number("kh", kh))
 
 
-def evanescent_coefficients(omega, depth, n, g=G):
-    """C_1 .. C_n of the piston's evanescent modes (Eq. 22)."""
+def evanescent_coefficients(omega: float, depth: float, n: int, g: float = G) -> np.ndarray:
+    """The coefficients C_1 .. C_n of the piston's evanescent modes (Eq. 22).
+
+    Parameters
+    ----------
+    omega : float
+        Angular frequency [rad/s].
+    depth : float
+        Water depth [m].
+    n : int
+        Number of modes, 1 to MAX_MODES.
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    numpy.ndarray
+        C_m.
+    """
     args = _wave(omega, depth, g)
     n = integer("n", n, 1, MAX_MODES)
     return np.array([_out(lib.sph_wave_evanescent_mode, *args, m) for m in range(1, n + 1)])
 
 
-def evanescent_sum(omega, depth, g=G):
-    """D = sum of all C_n (Eq. 26)."""
+def evanescent_sum(omega: float, depth: float, g: float = G) -> float:
+    """The sum D of all the piston's evanescent coefficients C_n (Eq. 26).
+
+    Parameters
+    ----------
+    omega : float
+        Angular frequency [rad/s].
+    depth : float
+        Water depth [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    float
+        D.
+    """
     return _out(lib.sph_wave_evanescent_sum, *_wave(omega, depth, g))
 
 
-def wavelength(period, depth, g=G):
+def wavelength(period: float, depth: float, g: float = G) -> float:
+    """The linear wavelength.
+
+    Parameters
+    ----------
+    period : float
+        Wave period [s].
+    depth : float
+        Water depth [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    float
+        2 pi / k [m].
+    """
     return 2.0 * math.pi / wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True),
                                        depth, g)
 
 
-def group_velocity(period, depth, g=G):
+def group_velocity(period: float, depth: float, g: float = G) -> float:
+    """The linear group velocity.
+
+    Parameters
+    ----------
+    period : float
+        Wave period [s].
+    depth : float
+        Water depth [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    float
+        c_g [m/s].
+    """
     omega = 2.0 * math.pi / number("period", period, 0.0, lo_open=True)
     k = wave_number(omega, depth, g)
     kh = k * depth
