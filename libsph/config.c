@@ -1,5 +1,6 @@
 /* Default configuration and its validation. */
 #include <math.h>
+#include <stddef.h>
 
 #include "internal.h"
 
@@ -24,7 +25,7 @@ sph_config sph_config_default(void)
     c.delta = 0.0;
     c.filter = SPH_FILTER_MLS;
     c.filter_period = 30;
-    c.dt_mode = SPH_DT_FIXED;
+    c.dt_mode = SPH_DT_CFL;
     c.dt = 5e-5;
     c.cfl = 0.15;
     c.cfl_max = 0.4;
@@ -70,7 +71,64 @@ double sph_config_b(const sph_config *cfg)
     return c0 * c0 * cfg->rho0 / 7.0;
 }
 
-static int positive(double v) { return isfinite(v) && v > 0.0; }
+/* coefh below 0.5 leaves a particle with too few neighbours for the
+ * kernel sums, above 3 the support grows past four wall layers' worth;
+ * coefsound below 1 makes the sound slower than the long waves. */
+static const sph_config_limit LIMITS[] = {
+    {"dx", 0.0, INFINITY, 1, 0},       {"coefh", 0.5, 3.0, 0, 0},
+    {"rho0", 0.0, INFINITY, 1, 0},     {"g", 0.0, INFINITY, 1, 0},
+    {"depth", 0.0, INFINITY, 1, 0},    {"coefsound", 1.0, 1000.0, 0, 0},
+    {"alpha", 0.0, 10.0, 0, 0},        {"nu", 0.0, 1.0, 0, 1},
+    {"cs", 0.0, 1.0, 0, 1},            {"ci", 0.0, 1.0, 0, 1},
+    {"xsph_eps", 0.0, 1.0, 0, 0},      {"delta", 0.0, 1.0, 0, 0},
+    {"dt", 0.0, 1.0, 1, 0},            {"cfl", 1e-3, 1.0, 0, 0},
+    {"cfl_max", 0.0, 2.0, 1, 0},       {"skin", 0.0, 1.0, 0, 0},
+};
+static const size_t OFFSETS[] = {
+    offsetof(sph_config, dx),        offsetof(sph_config, coefh),
+    offsetof(sph_config, rho0),      offsetof(sph_config, g),
+    offsetof(sph_config, depth),     offsetof(sph_config, coefsound),
+    offsetof(sph_config, alpha),     offsetof(sph_config, nu),
+    offsetof(sph_config, cs),        offsetof(sph_config, ci),
+    offsetof(sph_config, xsph_eps),  offsetof(sph_config, delta),
+    offsetof(sph_config, dt),        offsetof(sph_config, cfl),
+    offsetof(sph_config, cfl_max),   offsetof(sph_config, skin),
+};
+#define N_LIMITS ((int)(sizeof LIMITS / sizeof LIMITS[0]))
+/* the two tables are kept in step: compilation fails if their lengths differ */
+typedef char limits_have_offsets[sizeof OFFSETS / sizeof OFFSETS[0] == (size_t)N_LIMITS ? 1 : -1];
+
+const sph_config_limit *sph_config_limits(int *n)
+{
+    if (n)
+        *n = N_LIMITS;
+    return LIMITS;
+}
+
+static int within(const sph_config_limit *l, double v)
+{
+    return isfinite(v) && (l->lo_open ? v > l->lo : v >= l->lo) &&
+           (l->hi_open ? v < l->hi : v <= l->hi);
+}
+
+static sph_status check_limits(const sph_config *c)
+{
+    for (int i = 0; i < N_LIMITS; i++) {
+        const sph_config_limit *l = &LIMITS[i];
+        /* a fixed dt is only read in fixed mode */
+        if (OFFSETS[i] == offsetof(sph_config, dt) && c->dt_mode != SPH_DT_FIXED)
+            continue;
+        const double v = *(const double *)((const char *)c + OFFSETS[i]);
+        if (within(l, v))
+            continue;
+        if (isinf(l->hi))
+            return sph_fail(NULL, SPH_EINVAL, "%s %g must be a finite value %s %g", l->name,
+                            v, l->lo_open ? ">" : ">=", l->lo);
+        return sph_fail(NULL, SPH_EINVAL, "%s %g must be in %c%g, %g%c", l->name, v,
+                        l->lo_open ? '(' : '[', l->lo, l->hi, l->hi_open ? ')' : ']');
+    }
+    return SPH_OK;
+}
 
 sph_status sph_config_check(const sph_config *c)
 {
@@ -81,50 +139,27 @@ sph_status sph_config_check(const sph_config *c)
         if (!(cond))                                         \
             return sph_fail(NULL, SPH_EINVAL, __VA_ARGS__);  \
     } while (0)
-    REQUIRE(positive(c->dx), "dx %g must be a finite value > 0", c->dx);
-    REQUIRE(positive(c->coefh) && c->coefh <= 4.0,
-            "coefh %g must be in (0, 4]", c->coefh);
     REQUIRE(c->kernel == SPH_KERNEL_WENDLAND || c->kernel == SPH_KERNEL_CUBIC,
             "kernel %d is not an sph_kernel_type (0 Wendland, 1 cubic)", c->kernel);
-    REQUIRE(positive(c->rho0), "rho0 %g must be > 0", c->rho0);
-    REQUIRE(positive(c->g), "g %g must be > 0: it sets c0 = coefsound sqrt(g depth)", c->g);
-    REQUIRE(positive(c->depth), "depth %g must be > 0", c->depth);
-    REQUIRE(positive(c->coefsound), "coefsound %g must be > 0", c->coefsound);
     REQUIRE(c->viscosity == SPH_VISC_ARTIFICIAL || c->viscosity == SPH_VISC_LAMINAR,
             "viscosity %d is not an sph_viscosity_model (0 artificial, 1 laminar)",
             c->viscosity);
-    REQUIRE(isfinite(c->alpha) && c->alpha >= 0.0 && c->alpha <= 10.0,
-            "alpha %g must be in [0, 10]", c->alpha);
-    REQUIRE(isfinite(c->nu) && c->nu >= 0.0 && c->nu < 1.0,
-            "nu %g must be in [0, 1) m^2/s", c->nu);
     REQUIRE(c->sps == 0 || c->sps == 1, "sps %d must be 0 or 1", c->sps);
-    REQUIRE(isfinite(c->cs) && c->cs >= 0.0 && c->cs < 1.0, "cs %g must be in [0, 1)", c->cs);
-    REQUIRE(isfinite(c->ci) && c->ci >= 0.0 && c->ci < 1.0, "ci %g must be in [0, 1)", c->ci);
     REQUIRE(c->xsph == 0 || c->xsph == 1, "xsph %d must be 0 or 1", c->xsph);
-    REQUIRE(isfinite(c->xsph_eps) && c->xsph_eps >= 0.0 && c->xsph_eps <= 1.0,
-            "xsph_eps %g must be in [0, 1]", c->xsph_eps);
-    REQUIRE(isfinite(c->delta) && c->delta >= 0.0 && c->delta <= 1.0,
-            "delta %g must be in [0, 1]", c->delta);
     REQUIRE(c->filter >= SPH_FILTER_NONE && c->filter <= SPH_FILTER_MLS,
             "filter %d is not an sph_filter_type (0 none, 1 Shepard, 2 MLS)", c->filter);
     REQUIRE(c->filter_period >= 1, "filter_period %d must be >= 1", c->filter_period);
     REQUIRE(c->dt_mode == SPH_DT_FIXED || c->dt_mode == SPH_DT_CFL,
             "dt_mode %d is not an sph_dt_mode (0 fixed, 1 CFL)", c->dt_mode);
-    REQUIRE(c->dt_mode != SPH_DT_FIXED || positive(c->dt), "dt %g must be > 0", c->dt);
-    REQUIRE(positive(c->cfl) && c->cfl <= 1.0, "cfl %g must be in (0, 1]", c->cfl);
-    REQUIRE(positive(c->cfl_max) && c->cfl_max <= 2.0, "cfl_max %g must be in (0, 2]",
-            c->cfl_max);
     REQUIRE(isfinite(c->xmin) && isfinite(c->xmax) && c->xmax > c->xmin,
             "domain x range [%g, %g] must be finite with xmax > xmin", c->xmin, c->xmax);
     REQUIRE(isfinite(c->zmin) && isfinite(c->zmax) && c->zmax > c->zmin,
             "domain z range [%g, %g] must be finite with zmax > zmin", c->zmin, c->zmax);
-    REQUIRE(isfinite(c->skin) && c->skin >= 0.0 && c->skin <= 1.0,
-            "skin %g must be in [0, 1]", c->skin);
     REQUIRE(c->boundary == SPH_BOUNDARY_DYNAMIC || c->boundary == SPH_BOUNDARY_EXTRAPOLATED,
             "boundary %d is not an sph_boundary_model (0 dynamic, 1 extrapolated)",
             c->boundary);
     REQUIRE(c->boundary_rho_floor == 0 || c->boundary_rho_floor == 1,
             "boundary_rho_floor %d must be 0 or 1", c->boundary_rho_floor);
 #undef REQUIRE
-    return SPH_OK;
+    return check_limits(c);
 }

@@ -38,7 +38,8 @@ Test(errors, bad_configuration_values)
     BAD(c.filter = 9, "filter 9");
     BAD(c.filter_period = 0, "filter_period 0");
     BAD(c.dt_mode = 4, "dt_mode 4");
-    BAD(c.dt = 0.0, "dt 0");
+    BAD((c.dt_mode = SPH_DT_FIXED, c.dt = 0.0), "dt 0");
+    BAD(c.coefh = 3.5, "coefh 3.5 must be in [0.5, 3]");
     BAD(c.cfl = 1.5, "cfl 1.5");
     BAD(c.cfl_max = 0.0, "cfl_max 0");
     BAD(c.xmax = c.xmin, "domain x range");
@@ -50,6 +51,48 @@ Test(errors, bad_configuration_values)
     cr_assert(sph_config_check(NULL) == SPH_EINVAL, "NULL config");
     c = sph_config_default();
     cr_assert(sph_config_check(&c) == SPH_OK, "defaults are valid");
+}
+
+Test(errors, every_limit_in_the_table_is_enforced)
+{
+    int n = 0;
+    const sph_config_limit *lim = sph_config_limits(&n);
+    cr_assert(n >= 16 && lim != NULL, "%d limits", n);
+    for (int i = 0; i < n; i++) {
+        sph_config c = sph_config_default();
+        c.dt_mode = SPH_DT_FIXED; /* so that dt is checked too */
+        /* find the field by trying the bound: a value just below lo (or at an
+         * open lo) must be refused with a message that names the field */
+        double *field = NULL;
+        if (!strcmp(lim[i].name, "dx")) field = &c.dx;
+        else if (!strcmp(lim[i].name, "coefh")) field = &c.coefh;
+        else if (!strcmp(lim[i].name, "rho0")) field = &c.rho0;
+        else if (!strcmp(lim[i].name, "g")) field = &c.g;
+        else if (!strcmp(lim[i].name, "depth")) field = &c.depth;
+        else if (!strcmp(lim[i].name, "coefsound")) field = &c.coefsound;
+        else if (!strcmp(lim[i].name, "alpha")) field = &c.alpha;
+        else if (!strcmp(lim[i].name, "nu")) field = &c.nu;
+        else if (!strcmp(lim[i].name, "cs")) field = &c.cs;
+        else if (!strcmp(lim[i].name, "ci")) field = &c.ci;
+        else if (!strcmp(lim[i].name, "xsph_eps")) field = &c.xsph_eps;
+        else if (!strcmp(lim[i].name, "delta")) field = &c.delta;
+        else if (!strcmp(lim[i].name, "dt")) field = &c.dt;
+        else if (!strcmp(lim[i].name, "cfl")) field = &c.cfl;
+        else if (!strcmp(lim[i].name, "cfl_max")) field = &c.cfl_max;
+        else if (!strcmp(lim[i].name, "skin")) field = &c.skin;
+        cr_assert_not_null(field, "limit %s is not a known field", lim[i].name);
+        cr_assert(sph_config_check(&c) == SPH_OK, "default %s passes", lim[i].name);
+        *field = lim[i].lo_open ? lim[i].lo : lim[i].lo - 1e-3 * (1.0 + fabs(lim[i].lo));
+        cr_assert(sph_config_check(&c) == SPH_EINVAL, "%s below its range accepted",
+                  lim[i].name);
+        cr_assert(strncmp(sph_last_error(), lim[i].name, strlen(lim[i].name)) == 0,
+                  "message '%s' names %s", sph_last_error(), lim[i].name);
+        if (isfinite(lim[i].hi)) {
+            *field = lim[i].hi_open ? lim[i].hi : lim[i].hi * 1.001 + 1e-9;
+            cr_assert(sph_config_check(&c) == SPH_EINVAL, "%s above its range accepted",
+                      lim[i].name);
+        }
+    }
 }
 
 Test(errors, bad_particles_add_nothing)
@@ -182,6 +225,7 @@ Test(errors, fixed_dt_above_limit_is_refused_and_state_kept)
     size_t i;
     int32_t *id_before;
     cfg.dx = 0.02;
+    cfg.dt_mode = SPH_DT_FIXED;
     cfg.dt = 2e-3;
     sim = make_tank(&cfg, 0.6, 0.3, 0.5);
     cr_assert_not_null(sim, "%s", sph_last_error());

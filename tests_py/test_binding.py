@@ -15,7 +15,8 @@ def test_default_config_round_trip():
     assert set(cfg) == set(CONFIG_FIELDS)
     assert cfg["kernel"] == "wendland" and cfg["viscosity"] == "laminar"
     assert cfg["filter"] == "mls" and cfg["filter_period"] == 30
-    assert cfg["dt"] == 5e-5  # the paper's fixed step
+    # the CFL step by default; the fixed step kept for dt_mode "fixed" is the paper's
+    assert cfg["dt_mode"] == "cfl" and cfg["cfl"] == 0.15 and cfg["dt"] == 5e-5
     c = make_config({"kernel": "cubic", "dx": 0.0137, "sps": False})
     assert c.kernel == lib.SPH_KERNEL_CUBIC and c.dx == 0.0137 and c.sps == 0
 
@@ -31,7 +32,23 @@ def test_bad_config_raises_with_c_message():
         make_config({"cfl": 3.0})
     except st.SphError as e:
         assert e.status == "SPH_EINVAL"
-        assert "cfl 3 must be in (0, 1]" in str(e)
+        assert "cfl 3 must be in [0.001, 1]" in str(e)
+
+
+def test_scene_options_take_libsphs_defaults_and_ranges():
+    from sphtank.scene import DEFAULT_PHYSICS
+    from sphtank.sim import config_limits, default_config
+    c = default_config()
+    for k in ("kernel", "coefh", "viscosity", "alpha", "nu", "delta", "filter",
+              "filter_period", "cfl", "boundary"):
+        assert DEFAULT_PHYSICS[k] == c[k], k
+    lo, hi, lo_open, hi_open = config_limits()["coefh"]
+    # a scene refuses what libsph would, with the same range in its message
+    scene = st.Scene(dx=0.05, depth=0.3)
+    with pytest.raises(ValueError, match=r"coefh 3.5 must be a finite number in \[0.5, 3\]"):
+        scene.physics(coefh=3.5)
+    assert (lo, hi, lo_open, hi_open) == (0.5, 3.0, False, False)
+    scene.physics(coefh=hi)  # the bound itself is accepted
 
 
 def test_views_share_memory(tank_sim):

@@ -96,8 +96,10 @@ typedef struct sph_config {
 } sph_config;
 
 /* Defaults: the reference paper's model (Wendland, laminar + SPS, MLS every
- * 30 steps, fixed dt 5e-5 s, coefsound 10) at a coarse 0.02 m spacing in a
- * 0.45 m deep flume; the domain still has to be set by the caller.
+ * 30 steps, coefsound 10) at a coarse 0.02 m spacing in a 0.45 m deep flume,
+ * with the time step of CFL 0.15 (dt_mode SPH_DT_FIXED with dt 5e-5 s is the
+ * paper's); the domain still has to be set by the caller. These are also the
+ * Python scenes' defaults.
  *
  * Walls are extrapolated by default: dynamic boundary particles take up the
  * tangential divergence of the flow along a wall as spurious compression,
@@ -115,6 +117,19 @@ sph_config sph_config_default(void);
 
 /* Checks every field; on failure the message names the field and its value. */
 sph_status sph_config_check(const sph_config *cfg);
+
+/* The range a real-valued field accepts: lo <= v <= hi, or lo < v where
+ * lo_open (v < hi where hi_open); hi is INFINITY for no upper bound. */
+typedef struct sph_config_limit {
+    const char *name; /* the sph_config field */
+    double lo, hi;
+    int lo_open, hi_open;
+} sph_config_limit;
+
+/* The limits that sph_config_check applies to the real-valued fields (dx,
+ * coefh, coefsound, cfl, ...), as a static table of *n entries: the one
+ * source of these ranges, which the Python package reads too. */
+const sph_config_limit *sph_config_limits(int *n);
 
 /* Derived quantities of a configuration. */
 double sph_config_h(const sph_config *cfg);  /* smoothing length h [m] */

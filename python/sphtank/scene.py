@@ -22,32 +22,36 @@ from numpy.typing import ArrayLike
 
 from . import geometry, sound
 from .validate import integer, number, positive
-from .sim import BOUNDARY, FLUID, MOVING, make_config, wall_layers as layers_needed
+from .sim import (BOUNDARY, ENUMS, FLUID, MOVING, config_limits, default_config,
+                  make_config, wall_layers as layers_needed)
 from .signals import FocusedWave, IrregularWave, PaddleSeries, SolitaryWave, SurfaceSeries
 from .wavemaker import Paddle, RegularWave
 
-#: Physics options of a scene and their defaults: the reference paper's model
-#: (Wendland, laminar + SPS, MLS every 30 steps), with h = 1.98 dx (coefh 1.4;
-#: narrower kernels damp waves, docs/numerics.md section 7), a CFL 0.15 time
-#: step (fixed dt 5e-5 s is the paper's; pass dt=5e-5) and extrapolated walls
-#: (boundary="dynamic" is the paper's dynamic boundary particles). With
+_C = default_config()  # libsph's defaults, the one source of them
+#: Physics options of a scene and their defaults: libsph's (config.h), which
+#: are the reference paper's model (Wendland, laminar + SPS, MLS every 30
+#: steps) with h = 1.98 dx (coefh 1.4; narrower kernels damp waves,
+#: docs/numerics.md section 7), a CFL 0.15 time step (pass dt=5e-5 for the
+#: paper's fixed step) and extrapolated walls (boundary="dynamic" is the
+#: paper's dynamic boundary particles). Two are the scene's own: with
 #: no_penetration the tank and the solids are also given to libsph as
-#: outlines, and a particle pushed into one is put back (solids.h).
-#: coefsound "auto" follows from the fastest flow the scene is expected to
-#: make (sound.py); a number fixes it.
+#: outlines, and a particle pushed into one is put back (solids.h); coefsound
+#: "auto" follows from the fastest flow the scene is expected to make
+#: (sound.py), a number fixes it.
 DEFAULT_PHYSICS = {
-    "kernel": "wendland", "coefh": 1.4, "viscosity": "laminar", "alpha": 0.01,
-    "nu": 1e-6, "sps": True, "xsph": False, "delta": 0.0, "filter": "mls",
-    "filter_period": 30, "dt": "cfl", "cfl": 0.15, "coefsound": "auto",
-    "boundary": "extrapolated", "no_penetration": True,
+    "kernel": _C["kernel"], "coefh": _C["coefh"], "viscosity": _C["viscosity"],
+    "alpha": _C["alpha"], "nu": _C["nu"], "sps": bool(_C["sps"]), "xsph": bool(_C["xsph"]),
+    "delta": _C["delta"], "filter": _C["filter"], "filter_period": _C["filter_period"],
+    "dt": "cfl" if _C["dt_mode"] == "cfl" else _C["dt"], "cfl": _C["cfl"],
+    "coefsound": "auto", "boundary": _C["boundary"], "no_penetration": True,
 }
-_CHOICES = {"kernel": ("wendland", "cubic"), "viscosity": ("laminar", "artificial"),
-            "filter": ("mls", "shepard", "none"), "boundary": ("dynamic", "extrapolated")}
+_CHOICES = {k: tuple(ENUMS[k]) for k in ("kernel", "viscosity", "filter", "boundary")}
 MIN_PARTICLES_DEPTH = 4
 #: Larger scenes are refused before any memory is taken (~340 B per particle).
 MAX_PARTICLES = 20_000_000
-_NUMERIC = {"coefh": (0.5, 3.0), "alpha": (0.0, 10.0), "nu": (0.0, 1.0), "delta": (0.0, 1.0),
-            "cfl": (1e-3, 1.0), "coefsound": (1.0, 1000.0)}
+#: The ranges of the real-valued options: libsph's own (sph_config_limits).
+_NUMERIC = {k: v for k, v in config_limits().items()
+            if k in ("coefh", "alpha", "nu", "delta", "cfl", "coefsound", "dt")}
 
 
 def _vertices(vertices, what):
@@ -567,9 +571,8 @@ class Scene:
                                  f"{', '.join(DEFAULT_PHYSICS)}")
             if key in _CHOICES and value not in _CHOICES[key]:
                 raise ValueError(f"{key} {value!r} must be one of {', '.join(_CHOICES[key])}")
-            if key == "dt" and value != "cfl":
-                positive("dt", value, hi=1.0)
-            if key in _NUMERIC and not (key == "coefsound" and value == "auto"):
+            if key in _NUMERIC and not (key == "coefsound" and value == "auto") and \
+                    not (key == "dt" and value == "cfl"):
                 value = number(key, value, *_NUMERIC[key])
             if key == "filter_period":
                 value = integer("filter_period", value, 1, 10**6)

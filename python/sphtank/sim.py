@@ -14,7 +14,8 @@ FLUID, BOUNDARY, MOVING, EXCLUDED = (lib.SPH_FLUID, lib.SPH_BOUNDARY, lib.SPH_MO
                                      lib.SPH_EXCLUDED)
 CONFIG_FIELDS = tuple(name for name, _ in ffi.typeof("sph_config").fields)
 
-_ENUMS = {
+#: The names of the sph_config enums, as the Python API spells them.
+ENUMS = {
     "kernel": {"wendland": lib.SPH_KERNEL_WENDLAND, "cubic": lib.SPH_KERNEL_CUBIC},
     "viscosity": {"artificial": lib.SPH_VISC_ARTIFICIAL, "laminar": lib.SPH_VISC_LAMINAR},
     "filter": {"none": lib.SPH_FILTER_NONE, "shepard": lib.SPH_FILTER_SHEPARD,
@@ -32,11 +33,21 @@ def default_config():
     return config_to_dict(lib.sph_config_default())
 
 
+def config_limits():
+    """The ranges libsph accepts for the real-valued sph_config fields
+    (sph_config_limits): {field: (lo, hi, lo_open, hi_open)}."""
+    n = ffi.new("int *")
+    table = lib.sph_config_limits(n)
+    return {ffi.string(table[i].name).decode():
+            (table[i].lo, table[i].hi, bool(table[i].lo_open), bool(table[i].hi_open))
+            for i in range(n[0])}
+
+
 def config_to_dict(cfg):
     out = {}
     for name in CONFIG_FIELDS:
         value = getattr(cfg, name)
-        names = _ENUMS.get(name)
+        names = ENUMS.get(name)
         if names:
             value = next((k for k, v in names.items() if v == value), value)
         out[name] = value
@@ -51,7 +62,7 @@ def make_config(values):
         if name not in CONFIG_FIELDS:
             raise ValueError(f"unknown configuration field {name!r}; "
                              f"fields are {', '.join(CONFIG_FIELDS)}")
-        names = _ENUMS.get(name)
+        names = ENUMS.get(name)
         if names and isinstance(value, str):
             if value not in names:
                 raise ValueError(f"{name} {value!r} must be one of {', '.join(names)}")
@@ -581,7 +592,7 @@ class Simulation:
         int
             The particles filtered.
         """
-        names = _ENUMS["filter"]
+        names = ENUMS["filter"]
         if kind not in names:
             raise ValueError(f"filter {kind!r} must be one of {', '.join(names)}")
         out = ffi.new("size_t *")
