@@ -219,6 +219,22 @@ def test_wall_force_follows_linear_standing_wave_theory(tmp_path_factory):
         assert abs(m[f"pressure_z{z}_amplitude_error"]) < 0.15, z
 
 
+def test_second_order_generation_suppresses_the_free_harmonic(tmp_path_factory):
+    # both variants in one test (about 10 minutes on one thread): the
+    # comparison needs both, and pytest's workers do not share folders
+    out, _ = run_case("second_order", tmp_path_factory)
+    for v in ("order1", "order2"):
+        common_files(os.path.join(out, v))
+    top = variant_summary(out, ["order1", "order2"])["metrics"]
+    # Stokes' bound harmonic within 10% with the correction (measured -0.02%
+    # at H/dx 2.5), where a sinusoidal paddle's is 40% off on average
+    assert abs(top["order2_second_harmonic_error"]) < 0.10
+    assert abs(top["order1_second_harmonic_error"]) > 0.2
+    # the free harmonic's beat along half its length: at least 3x smaller
+    # with the correction (measured 6.3x: 1.00 against 0.16 of a2)
+    assert top["spread_ratio_order1_over_order2"] >= 3.0
+
+
 @pytest.mark.parametrize("paper", [False, True])
 def test_absorbing_wavemaker_windows_its_records_on_the_built_flume(paper):
     """The analysis window starts when the wall's reflection is back at the

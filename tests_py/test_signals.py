@@ -104,8 +104,12 @@ def test_surface_series_reproduces_its_target():
     assert np.max(np.abs(ss.elevation(t) - target)) < 1e-3 * 0.04
 
 
-def test_driven_paddle_follows_its_displacement():
-    p = Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.IrregularWave(0.06, 1.4, seed=1))
+@pytest.mark.parametrize("wave", [
+    st.IrregularWave(0.06, 1.4, seed=1), st.SolitaryWave(0.05),
+    st.PaddleSeries([0.0, 1.0, 2.0, 3.0], [0.0, 0.05, 0.02, 0.0]),
+    st.RegularWave(0.05, 1.4, order=2)], ids=lambda w: type(w).__name__)
+def test_driven_paddle_follows_its_displacement(wave):
+    p = Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=wave)
     c = DrivenController(p)
     x, t, dt = 0.0, 0.0, 2e-3
     for _ in range(2000):
@@ -172,3 +176,62 @@ def test_bad_focused_values_are_named():
         st.FocusedWave(0.03, 1.0, x_focus=-1.0, t_focus=5.0)
     with pytest.warns(st.SteepWaveWarning, match="break before its focus"):
         Paddle("piston", 0.0, 0.0, 0.8, DEPTH, wave=st.FocusedWave(0.3, 1.0, 2.0, 6.0))
+
+
+def test_stokes_second_harmonic_and_madsen_stroke_limits():
+    H, T = 0.02, 0.6  # deep: kh = 5.0 at 0.45 m
+    k = waves.wave_number(2 * math.pi / T, DEPTH)
+    # deep water: a2 -> k a^2 / 2 (cosh (2 + cosh 2kh) / sinh^3 -> 2, to e^-2kh)
+    assert waves.stokes_second_harmonic(H, T, DEPTH) == pytest.approx(k * H ** 2 / 8, rel=1e-3)
+    H, T, d = 0.01, 20.0, 0.2  # shallow: kh = 0.045
+    k = waves.wave_number(2 * math.pi / T, d)
+    kh = k * d
+    # shallow water: a2 -> 3 H^2 / (16 k^2 h^3), to O(kh^2) = 0.2%
+    assert waves.stokes_second_harmonic(H, T, d) == \
+        pytest.approx(3 * H ** 2 / (16 * k ** 2 * d ** 3), rel=5e-3)
+    # Madsen's stroke in shallow water, where m1 -> kh: H^2/(32 h) (3/kh^3 - 2/kh);
+    # its first term alone moves the water as the bound harmonic does:
+    # X2 * 2kh (the shallow piston transfer at 2k) = a2
+    x2 = waves.madsen_second_harmonic_stroke(H, T, d)
+    assert x2 == pytest.approx(H ** 2 / (32 * d) * (3 / kh ** 3 - 2 / kh), rel=5e-3)
+    assert H ** 2 / (32 * d) * 3 / kh ** 3 * 2 * kh == \
+        pytest.approx(waves.stokes_second_harmonic(H, T, d), rel=5e-3)
+
+
+def test_second_order_regular_wave_moves_the_piston_with_two_harmonics():
+    w = st.RegularWave(0.05, 2.0, order=2)
+    p = Paddle("piston", 0.0, 0.0, 0.6, 0.3, wave=w)
+    x2 = waves.madsen_second_harmonic_stroke(0.05, 2.0, 0.3)
+    s = 0.025 / waves.piston_transfer(waves.wave_number(math.pi, 0.3) * 0.3)
+    t = np.linspace(p.ramp, p.ramp + 4.0, 401)  # after the ramp
+    omega = math.pi
+    assert np.allclose(p.signal.displacement(t, p.ramp),
+                       s * np.sin(omega * t) + x2 * np.sin(2 * omega * t), atol=1e-12)
+    a2 = waves.stokes_second_harmonic(0.05, 2.0, 0.3)
+    assert np.allclose(p.signal.elevation(t, p.ramp),
+                       0.025 * np.cos(omega * t) + a2 * np.cos(2 * omega * t), atol=1e-12)
+    assert p.describe()["wave"]["order"] == 2
+    # order 1 stays the prescribed sinusoid libsph moves by itself
+    assert Paddle("piston", 0.0, 0.0, 0.6, 0.3, wave=st.RegularWave(0.05, 2.0)).motion()[0] == \
+        "piston"
+
+
+def test_second_order_refusals_and_warnings():
+    with pytest.raises(ValueError, match="order 3 must be 1 or 2"):
+        st.RegularWave(0.05, 2.0, order=3)
+    with pytest.raises(ValueError, match="flap's second-order motion is not implemented"):
+        Paddle("flap", 0.0, 0.0, 0.6, 0.3, wave=st.RegularWave(0.05, 2.0, order=2))
+    # at Ursell 40 the bound harmonic passes a quarter of the first: outside Stokes theory
+    with pytest.warns(st.SteepWaveWarning, match="outside Stokes theory"):
+        Paddle("piston", 0.0, 0.0, 0.6, 0.3, wave=st.RegularWave(0.05, 3.0, order=2))
+
+
+def test_harmonics_recovers_each_amplitude():
+    t = np.arange(0.0, 20.0, 0.01)
+    eta = 0.02 * np.cos(math.pi * t - 0.3) + 0.004 * np.cos(2 * math.pi * t + 1.0) + 0.001
+    z = analysis.harmonics(t, eta, 2.0, 3)
+    # exact sinusoids over whole periods: least squares recovers them to rounding
+    assert abs(z[0]) == pytest.approx(0.02, abs=1e-9)
+    assert np.angle(z[0]) == pytest.approx(-0.3, abs=1e-7)
+    assert abs(z[1]) == pytest.approx(0.004, abs=1e-9)
+    assert abs(z[2]) < 1e-9

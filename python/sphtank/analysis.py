@@ -169,6 +169,39 @@ def harmonic_fit(t: ArrayLike, eta: ArrayLike, period: float, t0: float | None =
     return complex(sol[0], sol[1]), float(sol[2])
 
 
+def harmonics(t: ArrayLike, eta: ArrayLike, period: float, n: int = 2,
+              t0: float | None = None, t1: float | None = None) -> np.ndarray:
+    """Complex amplitudes of the first n harmonics of a record, fitted together.
+
+    Least squares of eta = c + sum_m Re(Z_m exp(i m omega t)), m = 1..n: the
+    bound and free second harmonics of a Stokes wave are read this way.
+
+    Parameters
+    ----------
+    t, eta : array_like
+        Sample times [s] and elevations [m].
+    period : float
+        The fundamental period [s].
+    n : int
+        Number of harmonics.
+    t0, t1 : float, optional
+        The window fitted [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Z_1 .. Z_n [m] (complex); abs() is each harmonic's amplitude.
+    """
+    t, eta = _window(t, eta, t0, t1)
+    if t.size < 2 * n + 2:
+        raise ValueError(f"harmonics needs at least {2 * n + 2} samples, got {t.size}")
+    w = 2.0 * math.pi / period * np.arange(1, n + 1)
+    ph = np.outer(t, w)
+    a = np.column_stack([np.cos(ph), -np.sin(ph), np.ones_like(t)])
+    sol, *_ = np.linalg.lstsq(a, eta, rcond=None)
+    return sol[:n] + 1j * sol[n:2 * n]
+
+
 def _split(zs, xs, k):
     """Least-squares incident and reflected complex amplitudes from complex
     gauge amplitudes zs at positions xs: Z_j = A_I e^{-i k x_j} + A_R e^{i k x_j}."""

@@ -325,7 +325,7 @@ class SolitaryWave:
         return self.period
 
     def displacement(self, t, ramp=0.0):
-        return np.interp(t, self._t, self._X)
+        return np.interp(np.atleast_1d(np.asarray(t, dtype=float)), self._t, self._X)
 
     def velocity(self, t, ramp=0.0):
         t = np.atleast_1d(np.asarray(t, dtype=float))
@@ -348,6 +348,61 @@ class SolitaryWave:
         if self.height / depth > 0.78:
             warnings.warn(f"solitary wave H/d = {self.height / depth:.2f} is above the "
                           "breaking limit 0.78", SteepWaveWarning, stacklevel=4)
+
+
+class StokesSecond(_Components):
+    """A regular Stokes second-order wave made by a piston after Madsen (1971).
+
+    What ``RegularWave(height, period, order=2)`` becomes at a piston: the
+    elevation (H/2) cos(wt) + a2 cos(2wt) at the paddle, and the motion
+    X(t) = (S/2) sin(wt) + X2 sin(2wt) whose second term makes the bound
+    second harmonic without the spurious free one
+    (:func:`sphtank.waves.madsen_second_harmonic_stroke`).
+
+    Parameters
+    ----------
+    height : float
+        Wave height H [m].
+    period : float
+        Wave period T [s].
+    """
+
+    def __init__(self, height: float, period: float):
+        self.height = positive("wave height", height, hi=100.0)
+        self.tp = positive("wave period", period, hi=1e4)
+        self.f = np.array([1.0, 2.0]) / self.tp
+        self.omega = 2.0 * math.pi * self.f
+        self.phase = np.zeros(2)
+        self.df = 1.0 / self.tp
+
+    def setup(self, depth, g):
+        self.depth, self.g = float(depth), float(g)
+        k = waves.wave_number(self.omega[0], depth, g)
+        self.kh = np.array([k * depth, waves.wave_number(self.omega[1], depth, g) * depth])
+        self.c0 = waves.piston_transfer(k * depth)
+        self.a2 = waves.stokes_second_harmonic(self.height, self.tp, depth, g)
+        self.x2 = waves.madsen_second_harmonic_stroke(self.height, self.tp, depth, g)
+        self.amp = np.array([0.5 * self.height, self.a2])
+        self.stroke_amp = np.array([0.5 * self.height / self.c0, self.x2])
+        self.ursell = self.height * (2.0 * math.pi / k) ** 2 / depth ** 3
+        return self
+
+    def describe(self):
+        return {"type": "regular", "order": 2, "height_m": self.height, "period_s": self.tp,
+                "second_harmonic_amplitude_m": self.a2, "second_harmonic_stroke_m": self.x2,
+                "ursell_number": self.ursell, "method": "Stokes second order, Madsen (1971)"}
+
+    def check_breaking(self, depth, g=waves.G):
+        steep, limit = _steepness(self.height, self.tp, depth, g)
+        if steep > limit:
+            warnings.warn(f"wave H = {self.height:g} m, T = {self.tp:g} s has steepness "
+                          f"H/L = {steep:.3f}, above the Miche limit {limit:.3f}: it will "
+                          "break at the paddle", SteepWaveWarning, stacklevel=4)
+        if self.a2 > 0.25 * self.amp[0]:
+            warnings.warn(f"Stokes second order at Ursell number {self.ursell:.0f}: the bound "
+                          f"harmonic a2 = {self.a2:.3g} m is above a quarter of H/2, where "
+                          "the profile gets a second crest in its trough; the wave is "
+                          "outside Stokes theory (cnoidal)", SteepWaveWarning, stacklevel=4)
 
 
 class PaddleSeries:
@@ -414,7 +469,7 @@ class PaddleSeries:
         return self.period
 
     def displacement(self, t, ramp=0.0):
-        return np.interp(t, self.t, self.x)
+        return np.interp(np.atleast_1d(np.asarray(t, dtype=float)), self.t, self.x)
 
     def velocity(self, t, ramp=0.0):
         slope = np.diff(self.x) / np.diff(self.t)

@@ -24,7 +24,7 @@ import math
 import numpy as np
 
 from . import waves
-from .signals import IrregularWave, SolitaryWave
+from .signals import IrregularWave, SolitaryWave, StokesSecond
 from .wavemaker import RegularWave
 
 MACH = 0.1
@@ -40,7 +40,7 @@ def _height_and_celerity(paddle, depth, g):
         return 0.0, 0.0
     if isinstance(w, SolitaryWave):
         return w.height, math.sqrt(g * (depth + w.height))
-    if isinstance(w, RegularWave):
+    if isinstance(w, (RegularWave, StokesSecond)):
         h = w.height
     elif isinstance(w, IrregularWave):
         h = HMAX_OVER_HS * w.hs

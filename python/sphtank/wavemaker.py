@@ -10,8 +10,7 @@ from .validate import integer, number, positive
 
 #: Waves a paddle makes other than RegularWave (signals.py).
 SIGNALS = (signals.IrregularWave, signals.FocusedWave, signals.SolitaryWave,
-           signals.PaddleSeries,
-           signals.SurfaceSeries)
+           signals.PaddleSeries, signals.SurfaceSeries, signals.StokesSecond)
 
 
 @dataclass(frozen=True)
@@ -24,14 +23,21 @@ class RegularWave:
         Wave height H [m].
     period : float
         Wave period T [s].
+    order : {1, 2}
+        1: linear (Eq. 20-21); 2: Stokes second order, made by a piston with
+        Madsen's (1971) second-harmonic motion, which suppresses the spurious
+        free second harmonic a sinusoidal paddle makes.
     """
 
     height: float
     period: float
+    order: int = 1
 
     def __post_init__(self):
         positive("wave height", self.height, hi=100.0)
         positive("wave period", self.period, hi=1e4)
+        if self.order not in (1, 2):
+            raise ValueError(f"wave order {self.order!r} must be 1 or 2")
 
     @property
     def omega(self) -> float:
@@ -74,6 +80,13 @@ class Paddle:
         if wave is not None and not isinstance(wave, (RegularWave,) + SIGNALS):
             raise ValueError(f"wave {wave!r} must be a RegularWave, IrregularWave, "
                              "FocusedWave, SolitaryWave, PaddleSeries, SurfaceSeries or None")
+        if isinstance(wave, RegularWave) and wave.order == 2:
+            if kind != "piston":
+                # Schaffer (1996) gives the flap's second-order motion too, with
+                # terms from the evanescent modes; not implemented
+                raise ValueError("order=2 waves are made by a piston (Madsen 1971); a flap's "
+                                 "second-order motion is not implemented: use scene.piston")
+            wave = signals.StokesSecond(wave.height, wave.period)
         if isinstance(wave, SIGNALS) and kind != "piston":
             raise ValueError(f"a {type(wave).__name__} is made by a piston (its transfer "
                              "function is the piston's); use scene.piston")

@@ -191,3 +191,54 @@ def group_velocity(period: float, depth: float, g: float = G) -> float:
     # deep water: 2kh / sinh(2kh) underflows to 0 (sinh itself would overflow)
     shoal = 2.0 * kh / math.sinh(2.0 * kh) if kh < 300.0 else 0.0
     return 0.5 * omega / k * (1.0 + shoal)
+
+
+def stokes_second_harmonic(height: float, period: float, depth: float, g: float = G) -> float:
+    """The bound second-harmonic amplitude of a Stokes second-order wave.
+
+    eta = (H/2) cos(theta) + a2 cos(2 theta), with
+    a2 = (H^2 k / 16) cosh(kh) (2 + cosh 2kh) / sinh^3(kh).
+
+    Parameters
+    ----------
+    height, period, depth : float
+        Wave height [m], period [s] and water depth [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    float
+        a2 [m].
+    """
+    k = wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True), depth, g)
+    kh = k * depth
+    return height ** 2 * k / 16.0 * math.cosh(kh) * (2.0 + math.cosh(2.0 * kh)) / \
+        math.sinh(kh) ** 3
+
+
+def madsen_second_harmonic_stroke(height: float, period: float, depth: float,
+                                  g: float = G) -> float:
+    """The second-harmonic piston motion that makes a Stokes second-order wave.
+
+    Madsen (1971): a piston moving X(t) = (S/2) sin(wt) + X2 sin(2wt) makes
+    the bound second harmonic of the Stokes wave without the spurious free
+    one, with X2 = (H^2 / (32 h)) (3 cosh(kh) / sinh^3(kh) - 2 / m1), where
+    m1 = H / S is the piston's first-order transfer (Eq. 21).
+
+    Parameters
+    ----------
+    height, period, depth : float
+        Wave height [m], period [s] and water depth [m].
+    g : float
+        Gravity [m/s2].
+
+    Returns
+    -------
+    float
+        X2 [m].
+    """
+    k = wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True), depth, g)
+    kh = k * depth
+    m1 = piston_transfer(kh)
+    return height ** 2 / (32.0 * depth) * (3.0 * math.cosh(kh) / math.sinh(kh) ** 3 - 2.0 / m1)
