@@ -235,6 +235,18 @@ def test_second_order_generation_suppresses_the_free_harmonic(tmp_path_factory):
     assert top["spread_ratio_order1_over_order2"] >= 3.0
 
 
+def test_solitary_wave_runs_up_as_synolakis_law(tmp_path_factory):
+    out, _ = run_case("solitary_runup", tmp_path_factory)
+    m = common_files(out)["metrics"]
+    assert m["non_breaking"]
+    # Goring's paddle makes the target height (measured +0.8% at H/dx 3)
+    assert abs(m["incident_height_error"]) < 0.05
+    # run-up measured -11.8% at H/dx 3 and -7.5% at H/dx 4.5: the thin tongue
+    # on the slope is two or three particles deep, and the error shrinks with
+    # dx; 20% catches a tongue lost or a wave broken on the way
+    assert abs(m["runup_error"]) < 0.20
+
+
 @pytest.mark.parametrize("paper", [False, True])
 def test_absorbing_wavemaker_windows_its_records_on_the_built_flume(paper):
     """The analysis window starts when the wall's reflection is back at the
