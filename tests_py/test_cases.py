@@ -290,6 +290,33 @@ def test_irregular_flume_makes_the_target_sea(tmp_path_factory):
     assert abs(m["paddle_mean_over_stroke"]) < 0.05
 
 
+@pytest.mark.slow  # four variants of about 7 minutes each on one thread
+def test_broadband_absorber_absorbs_an_irregular_sea(tmp_path_factory):
+    out, _ = run_case("absorbing_irregular", tmp_path_factory)
+    for v in ("broadband", "long_wave", "general", "zone"):
+        common_files(os.path.join(out, v))
+    top = variant_summary(out, ["broadband", "long_wave", "general", "zone"])["metrics"]
+    # in front of the wall, after its reflection has come back twice, the
+    # incident sea is within 5% of the one the same paddle makes when nothing
+    # comes back (the zone run); measured +2.2% (long-wave gain +2.8%)
+    assert abs(top["broadband_hm0_vs_zone"]) < 0.05
+    # a paddle that does not absorb sends it all back: the sea grows (+76%)
+    assert top["general_hm0_vs_zone"] > 0.2
+
+
+def test_absorbing_irregular_short_run(tmp_path_factory):
+    """The broadband absorber runs, checkpoints its filter and stays put."""
+    out, results = run_case("absorbing_irregular", tmp_path_factory, t_end=30.0,
+                            variants=["broadband"])
+    info = common_files(os.path.join(out, "broadband"))
+    m = results["broadband"].metrics
+    # 9 s of record: enough to check that the sea is there and measured
+    assert 0.5 * 0.06 < m["hm0_incident_m"] < 1.5 * 0.06
+    assert abs(m["paddle_mean_over_stroke"]) < 0.05
+    pad = info["scene"]["paddles"][0]
+    assert pad["gain"] == "broadband" and pad["broadband_predicted_kr"]["mean"] < 0.05
+
+
 def test_irregular_flume_short_run(tmp_path_factory):
     """20 peak periods: the sea is made and measured, the paddle stays put."""
     out, results = run_case("irregular_flume", tmp_path_factory, t_end=45.0)

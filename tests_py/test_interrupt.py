@@ -17,7 +17,15 @@ from test_restart import by_id, paddle_scene
 T_END = 0.3
 
 
-def test_wall_limit_stops_anywhere_and_resumes_exactly(tmp_path):
+SCENES = {"regular, exact gain": lambda: paddle_scene(),
+          # the broadband absorber's filter state travels in the checkpoint too
+          "irregular, broadband": lambda: paddle_scene(st.IrregularWave(0.03, 1.0, n=50),
+                                                       "broadband")}
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_wall_limit_stops_anywhere_and_resumes_exactly(tmp_path, scene):
+    paddle_scene = SCENES[scene]
     full = Runner(paddle_scene().build(), str(tmp_path / "full"), T_END, progress=False).run()
     d = str(tmp_path / "cut")
     with pytest.raises(st.RunInterrupted) as e:

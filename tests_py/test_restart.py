@@ -8,10 +8,10 @@ import sphtank as st
 from sphtank.runner import Runner
 
 
-def paddle_scene():
+def paddle_scene(wave=None, gain="exact"):
     s = st.Scene(dx=0.025, depth=0.3, name="restart")
     s.tank(length=1.5, height=0.5)
-    s.piston(wave=st.RegularWave(0.03, 1.0), absorbing=True)
+    s.piston(wave=wave or st.RegularWave(0.03, 1.0), absorbing=True, gain=gain)
     s.fill()
     s.damping_zone(1.0, 1.5, tau=0.1)
     s.gauge(0.7)

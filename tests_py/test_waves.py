@@ -1,4 +1,4 @@
-"""Wave theory wrappers and the absorbing-paddle identity of DESIGN 4."""
+"""Wave theory wrappers, the absorbing paddle of Eq. 26 (without reflection it is the plain piston) and the broadband absorber."""
 import math
 
 import numpy as np
@@ -59,3 +59,45 @@ def test_absorbing_gain_choices():
         Paddle("piston", 0, 0, 0.8, 0.45, wave, absorbing=True, gain="fast")
     with pytest.raises(ValueError, match="only pistons can absorb"):
         Paddle("flap", 0, 0, 0.8, 0.45, wave, absorbing=True)
+
+
+def test_broadband_gain_follows_the_exact_gain_over_the_band():
+    from sphtank.wavemaker import BroadbandGain
+    fp = 1 / 1.4
+    bb = BroadbandGain(0.45, 9.81, 0.5 * fp, 3 * fp, fp)
+    f = np.geomspace(0.5 * fp, 3 * fp, 50)
+    kr = bb.reflection(f)
+    om = 2 * math.pi * f
+    exact = bb.exact(om)
+    # what a constant gain leaves: |1 - r| / |1 + r| with r = gain / exact
+    long_wave = np.abs(1 - math.sqrt(9.81 / 0.45) / exact) / (1 + math.sqrt(9.81 / 0.45) / exact)
+    at_fp = np.abs(1 - bb.exact(2 * math.pi * fp)[0] / exact) / (1 + bb.exact(2 * math.pi * fp)[0] / exact)
+    # on this log-spaced grid: mean 0.029 against 0.065 (long-wave) and 0.055
+    # (exact at fp); largest 0.050 (at 3 fp) against 0.18 and 0.25
+    assert kr.mean() < 0.6 * min(long_wave.mean(), at_fp.mean())
+    assert kr.max() < 0.5 * min(long_wave.max(), at_fp.max())
+    # bounded above the band, so that the face gauge's noise is not amplified
+    high = 2 * math.pi * np.geomspace(3 * fp, 100 * fp, 30)
+    assert np.abs(bb.response(high)).max() < 1.6 * bb.exact(2 * math.pi * 3 * fp)[0]
+    # long waves (set-down, drift) get the long-wave gain exactly
+    assert abs(bb.response(0.0)[0] - math.sqrt(9.81 / 0.45)) < 1e-12
+    # the fit is the same every time (fixed starts)
+    again = BroadbandGain(0.45, 9.81, 0.5 * fp, 3 * fp, fp)
+    assert np.array_equal(again.params, bb.params)
+
+
+def test_broadband_gain_in_time_has_its_frequency_response():
+    from sphtank import analysis
+    from sphtank.wavemaker import BroadbandGain
+    fp = 1 / 1.4
+    bb = BroadbandGain(0.45, 9.81, 0.5 * fp, 3 * fp, fp)
+    om = 2 * math.pi * fp * 1.3
+    # uneven steps, as a CFL run takes them
+    dt = 1e-3 * (1 + 0.3 * np.sin(np.arange(60000) * 0.37))
+    t = np.concatenate([[0.0], np.cumsum(dt)])
+    y = np.array([bb.output(math.cos(om * ti), ti) for ti in t])
+    z = analysis.harmonic_fit(t, y, 2 * math.pi / om, t0=30.0)[0]
+    want = bb.response(om)[0]
+    # the trapezoidal rule's error is of order (w dt)^2 / 12 for the fastest of
+    # the filter's poles w (up to 50 fp): 5e-4 at these steps (measured 1.3e-4)
+    assert abs(z / want - 1) < 5e-4

@@ -309,8 +309,10 @@ class Scene:
         absorbing : bool
             Absorb the waves coming back (Eq. 26, from the elevation at its
             face).
-        gain : {"exact", "long_wave"}
-            The absorption gain: Eq. 26's omega / C0 or sqrt(g / h).
+        gain : {"exact", "long_wave", "broadband"}
+            The absorption gain: Eq. 26's omega / C0 at the wave's (peak)
+            frequency, sqrt(g / h), or a filter that follows omega / C0 over
+            the signal's band (:class:`sphtank.wavemaker.BroadbandGain`).
         feedback_every : int
             Steps between feedback updates.
         drift_time : float, optional

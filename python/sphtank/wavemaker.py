@@ -1,8 +1,13 @@
 """Wavemakers: regular-wave piston and flap paddles, and the absorbing piston
 of paper Eq. 25-26 driven by a gauge at its face."""
+from __future__ import annotations
+
 import math
 import warnings
 from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
 
 from . import signals, waves
 from .signals import SteepWaveWarning  # noqa: F401  (re-exported)
@@ -45,7 +50,7 @@ class RegularWave:
         return 2.0 * math.pi / self.period
 
 
-GAINS = ("exact", "long_wave")
+GAINS = ("exact", "long_wave", "broadband")
 
 
 def ramp(t, duration):
@@ -63,8 +68,9 @@ class Paddle:
     face is at x, spanning from the bed to top.
 
     With absorbing=True (pistons only) the velocity follows Eq. 26 every
-    feedback_every steps; gain "exact" is the linear omega / C0 of Eq. 26,
-    "long_wave" the sqrt(g/h) of DualSPHysics and REEF3D. drift_time [s] sets
+    feedback_every steps; gain "exact" is the linear omega / C0 of Eq. 26 at
+    the wave's (peak) frequency, "long_wave" the sqrt(g/h) of DualSPHysics
+    and REEF3D, "broadband" a filter that follows omega / C0 over the band. drift_time [s] sets
     the slow correction that keeps the mean position near zero (None: 3
     periods; 0: off)."""
 
@@ -146,6 +152,24 @@ class Paddle:
         if self.absorbing:
             self.d = waves.evanescent_sum(wave.omega, self.depth, g)
 
+    def band(self):
+        """The frequencies [Hz] the paddle makes: its signal's band, or 0.5 to
+        3 times a regular wave's frequency."""
+        sig = self.signal
+        if sig is not None and getattr(sig, "f_min", None):
+            return sig.f_min, sig.f_max
+        f = 1.0 / (sig.peak_period() if sig is not None else self.wave.period)
+        return 0.5 * f, 3.0 * f
+
+    def broadband(self):
+        """The broadband absorber's filter, fitted once per paddle."""
+        if getattr(self, "_broadband", None) is None:
+            lo, hi = self.band()
+            f_peak = 1.0 / (self.signal.peak_period() if self.signal is not None
+                            else self.wave.period)
+            self._broadband = BroadbandGain(self.depth, self.g, lo, hi, f_peak)
+        return self._broadband
+
     def describe(self):
         out = {"kind": self.kind, "x": self.x, "absorbing": self.absorbing,
                "stroke_amplitude_m": self.stroke, "ramp_s": self.ramp}
@@ -155,6 +179,7 @@ class Paddle:
             if self.absorbing:
                 out.update(gain=self.gain, feedback_every_steps=self.every,
                            drift_time_s=self.drift_time, evanescent_sum_D_at_peak=self.d)
+                out.update(self._describe_broadband())
             return out
         if self.wave:
             out.update(height_m=self.wave.height, period_s=self.wave.period,
@@ -162,7 +187,16 @@ class Paddle:
         if self.absorbing:
             out.update(gain=self.gain, feedback_every_steps=self.every,
                        drift_time_s=self.drift_time, evanescent_sum_D=self.d)
+            out.update(self._describe_broadband())
         return out
+
+    def _describe_broadband(self):
+        if self.gain != "broadband":
+            return {}
+        f = self.broadband()
+        kr = f.reflection(np.geomspace(f.f_lo, f.f_hi, 40))
+        return {"broadband_band_hz": [f.f_lo, f.f_hi],
+                "broadband_predicted_kr": {"max": float(kr.max()), "mean": float(kr.mean())}}
 
     def motion(self):
         """(type, amplitude, omega) of the prescribed law for libsph, or None."""
@@ -173,6 +207,182 @@ class Paddle:
         # clockwise rotation moves the top towards +x
         arm = self.depth - (self.hinge_z - self.bed)
         return "flap", -math.atan(self.stroke / arm), self.wave.omega
+
+
+class BroadbandGain:
+    """A causal filter whose response follows Eq. 26's exact gain over a band.
+
+    The exact gain G = omega / C0(kh) of Eq. 26 belongs to one frequency; an
+    irregular sea needs it at each. This is the filter
+    F(s) = sqrt(g / h) Z1(s) Z2(s) / (P1(s) P2(s)), each factor a damped
+    second-order section 1 + 2 zeta s / w + (s / w)^2 (zeros zeta >= 0.05,
+    poles zeta >= 0.3: stable, no ringing), so that long waves get the
+    long-wave gain and the gain stays bounded above the band (at most 1.5
+    times G at its top: the face gauge's noise is not amplified). Its
+    sections are fitted by least squares (scipy) to the complex G over
+    [f_lo, f_hi], and to G with a tenth of the weight below the band; in time
+    it is integrated by the trapezoidal rule over whatever steps the run
+    takes. A causal filter cannot match a real target at every frequency;
+    ``reflection(f)`` is the re-reflection ``|1 - r| / |1 + r|`` (r = F / G) that
+    its error leaves in linear theory.
+
+    Parameters
+    ----------
+    depth, g : float
+        Water depth [m] and gravity [m/s2].
+    f_lo, f_hi : float
+        The band fitted [Hz].
+    f_peak : float
+        The frequency the starting guesses are scaled by [Hz].
+    """
+
+    def __init__(self, depth: float, g: float, f_lo: float, f_hi: float, f_peak: float):
+        from scipy import optimize, signal
+        self.depth, self.g, self.f_lo, self.f_hi = float(depth), float(g), f_lo, f_hi
+        self.b0 = math.sqrt(g / depth)
+        om = 2.0 * math.pi * np.geomspace(f_lo, f_hi, 80)
+        target = self.exact(om)
+        om_above = 2.0 * math.pi * np.geomspace(f_hi, 20.0 * f_hi, 40)
+        cap = 1.5 * target[-1]
+        om_below = 2.0 * math.pi * np.geomspace(0.04 * f_lo, f_lo, 20)
+        below = self.exact(om_below)
+
+        def residual(p):
+            r = self._response(p, 1j * om) / target - 1.0
+            over = 3.0 * np.maximum(np.abs(self._response(p, 1j * om_above)) / cap - 1.0, 0.0)
+            rb = 0.3 * (self._response(p, 1j * om_below) / below - 1.0)
+            return np.concatenate([r.real, r.imag, over, rb.real, rb.imag])
+
+        lw = math.log(2.0 * math.pi * f_peak)
+        lo = [lw + math.log(0.1), -6.0] * 4
+        hi = [lw + math.log(20.0), 3.0] * 4
+        best = None
+        # fixed starts (section frequencies in peak frequencies): the same fit
+        # every time; they all end at the same optimum for the flumes tried
+        for a, b, c in ((1.0, 1.0, 1.0), (1.0, 2.0, 3.0), (2.0, 4.0, 1.0)):
+            p0 = [lw + math.log(a), -1.0, lw + math.log(2.0 * a), -1.0,
+                  lw + math.log(b), -1.0, lw + math.log(c), -1.0]
+            sol = optimize.least_squares(residual, p0, bounds=(lo, hi), max_nfev=3000)
+            if best is None or sol.cost < best.cost:
+                best = sol
+        self.params = best.x
+        num, den = self._polynomials(self.params)
+        self.A, self.B, self.C, self.D = signal.tf2ss(num, den)
+        self.n = self.A.shape[0]
+        self.x = np.zeros(self.n)
+        self.e_prev = 0.0
+        self.t_prev = None
+
+    def exact(self, omega: ArrayLike) -> np.ndarray:
+        """Eq. 26's gain omega / C0(kh).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies [rad/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            G [1/s].
+        """
+        return np.array([w / waves.piston_transfer(waves.wave_number(w, self.depth, self.g)
+                                                     * self.depth)
+                         for w in np.atleast_1d(omega)])
+
+    @staticmethod
+    def _sections(p):
+        """(w, zeta) of the two zero sections, then the two pole sections."""
+        floors = (0.05, 0.05, 0.3, 0.3)
+        return [(math.exp(p[2 * k]), floors[k] + math.exp(p[2 * k + 1])) for k in range(4)]
+
+    def _response(self, p, s):
+        out = self.b0
+        for k, (w, z) in enumerate(self._sections(p)):
+            sec = 1.0 + 2.0 * z * s / w + (s / w) ** 2
+            out = out * sec if k < 2 else out / sec
+        return out
+
+    def _polynomials(self, p):
+        """Numerator and denominator in powers of s, highest first."""
+        num, den = np.array([self.b0]), np.array([1.0])
+        for k, (w, z) in enumerate(self._sections(p)):
+            sec = [1.0 / w ** 2, 2.0 * z / w, 1.0]
+            if k < 2:
+                num = np.convolve(num, sec)
+            else:
+                den = np.convolve(den, sec)
+        return num, den
+
+    def response(self, omega: ArrayLike) -> np.ndarray:
+        """The filter's complex response F(i omega).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies [rad/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            F [1/s], complex.
+        """
+        return self._response(self.params, 1j * np.atleast_1d(np.asarray(omega, dtype=float)))
+
+    def reflection(self, f: ArrayLike) -> np.ndarray:
+        """The re-reflection the filter's error leaves, in linear theory.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies [Hz].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``|1 - r| / |1 + r|`` with r = F / G.
+        """
+        om = 2.0 * math.pi * np.atleast_1d(np.asarray(f, dtype=float))
+        r = self.response(om) / self.exact(om)
+        return np.abs(1.0 - r) / np.abs(1.0 + r)
+
+    def output(self, e: float, t: float) -> float:
+        """The filtered velocity, the state advanced from the previous call.
+
+        Parameters
+        ----------
+        e : float
+            The input at time t: Eq. 26's elevation error [m].
+        t : float
+            Time [s]; the trapezoidal rule spans the time since the last call.
+
+        Returns
+        -------
+        float
+            The correction velocity [m/s].
+        """
+        if self.t_prev is not None and t > self.t_prev:
+            h = 0.5 * (t - self.t_prev)
+            lhs = np.eye(self.n) - h * self.A
+            rhs = self.x + h * (self.A @ self.x) + h * self.B[:, 0] * (self.e_prev + e)
+            self.x = np.linalg.solve(lhs, rhs)
+        self.e_prev, self.t_prev = float(e), float(t)
+        return float(self.C[0] @ self.x + self.D[0, 0] * e)
+
+    def state(self) -> dict:
+        """The filter's memory, for the checkpoint."""
+        return {"x": self.x.tolist(), "e_prev": self.e_prev, "t_prev": self.t_prev}
+
+    def restore(self, st: dict) -> None:
+        """Takes back the memory :meth:`state` gave.
+
+        Parameters
+        ----------
+        st : dict
+            What :meth:`state` returned.
+        """
+        self.x = np.array(st["x"], dtype=float)
+        self.e_prev, self.t_prev = st["e_prev"], st["t_prev"]
 
 
 class AbsorbingController:
@@ -188,10 +398,13 @@ class AbsorbingController:
         self.amp = paddle.stroke
         self.omega = 2.0 * math.pi / paddle.wave.period if paddle.signal is None else \
             2.0 * math.pi / paddle.signal.peak_period()
+        self.filter = None
         if paddle.gain == "exact":
             self.gain = self.omega / paddle.c0
         else:
             self.gain = math.sqrt(paddle.g / paddle.depth)
+        if paddle.gain == "broadband":
+            self.filter = paddle.broadband()
         self.filter_time = 2.0 * (2.0 * math.pi / self.omega)
         self.x_mean = 0.0
         self.eta_mean = 0.0
@@ -200,10 +413,15 @@ class AbsorbingController:
         if state:
             self.x_mean, self.eta_mean = state["x_mean"], state["eta_mean"]
             self.steps, self.velocity = state["steps"], state["velocity"]
+            if self.filter is not None:
+                self.filter.restore(state["filter"])
 
     def state(self):
-        return {"x_mean": self.x_mean, "eta_mean": self.eta_mean, "steps": self.steps,
-                "velocity": self.velocity}
+        out = {"x_mean": self.x_mean, "eta_mean": self.eta_mean, "steps": self.steps,
+               "velocity": self.velocity}
+        if self.filter is not None:
+            out["filter"] = self.filter.state()
+        return out
 
     def target(self, t):
         """(eta_target at the face, u_target) of the generated wave at time t."""
@@ -225,7 +443,8 @@ class AbsorbingController:
         if self.p.drift_time > 0.0:
             self.eta_mean += a * (eta_measured - self.eta_mean)
             self.x_mean += a * (x_disp - self.x_mean)
-        u = u_t + self.gain * (eta_t + self.p.d * x_disp - (eta_measured - self.eta_mean))
+        error = eta_t + self.p.d * x_disp - (eta_measured - self.eta_mean)  # Eq. 26
+        u = u_t + (self.gain * error if self.filter is None else self.filter.output(error, t))
         if self.p.drift_time > 0.0:
             u -= self.x_mean / self.p.drift_time
         self.velocity = u
