@@ -10,7 +10,7 @@ coefficient (Mansard & Funke), wall time and ns per particle-step.
 
 The default keeps `make study` under an hour on 2 cores: resolutions H/dx
 2.5, 3.6 and 5, options at H/dx 2.5. Cost grows as (H/dx)^3 (particles times
-steps), so the issue's H/dx 5 to 15 (the third command) takes about nine
+steps), so H/dx 5 to 15 (the third command) takes about nine
 hours: H/dx 5 took 580 s, H/dx 15 alone would take 27 times that.
 
 Every run is a point of a sweep (sphtank.sweep) of the case in

@@ -39,8 +39,8 @@ Test(eos, hydrostatic_initialisation)
             cr_assert(v.rho[i] == cfg.rho0, "rho0 above the surface");
             continue;
         }
-        /* Eq. 19 inverts the EOS exactly; 1e-6 relative is the issue's bound,
-         * rounding gives ~1e-12 */
+        /* Eq. 19 inverts the EOS exactly: rounding gives ~1e-12; 1e-6 relative
+         * allows for the powers of a density near rho0 */
         cr_assert(fabs(v.p[i] - expect) <= 1e-6 * expect, "P at z = %g: %.9g vs %.9g",
                   v.z[i], v.p[i], expect);
         cr_assert(fabs(v.mass[i] - v.rho[i] * cfg.dx * cfg.dx) <= 1e-12 * v.mass[i],

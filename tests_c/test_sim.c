@@ -49,16 +49,17 @@ static void still_water(int boundary)
     for (i = 0; i < v.n; ++i)
         if (v.kind[i] == SPH_FLUID && hypot(v.u[i], v.w[i]) > umax)
             umax = hypot(v.u[i], v.w[i]);
-    /* 2% of the long-wave speed: the bound of the issue; spurious currents
-     * of a settled dynamic-boundary tank are far smaller */
+    /* 2% of the long-wave speed, where still water's spurious currents
+     * start to carry particles off the lattice; a settled tank's are far
+     * smaller */
     cr_assert(umax < 0.02 * sqrt(cfg.g * depth), "max |u| = %.4g m/s vs %.4g", umax,
               0.02 * sqrt(cfg.g * depth));
     for (k = 0; k < 3; ++k) {
         const double expect = cfg.rho0 * cfg.g * (depth - zs[k]);
         cr_assert(sph_gauge_probe(sim, 0.5, zs[k], &p, NULL, NULL) == SPH_OK, "%s",
                   sph_last_error());
-        /* 5% at mid-depth is the issue's bound; the quarter depths get the
-         * same. SPH's surface pressure sits at the top particle row, so the
+        /* 5% at mid-depth, the quarter depths the same: the hydrostatic
+         * profile to within what a gauge is read to. SPH's surface pressure sits at the top particle row, so the
          * profile is low by about rho g dx/2 (3.5% at mid-depth here). */
         cr_assert(fabs(p - expect) < 0.05 * expect, "P at z = %.3f: %.1f Pa vs %.1f Pa",
                   zs[k], p, expect);

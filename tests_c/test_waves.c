@@ -41,7 +41,7 @@ Test(waves, dispersion_against_reference)
         double k, kn, c0, d;
         cr_assert(sph_wave_number(r->omega, r->depth, G, &k) == SPH_OK, "%s",
                   sph_last_error());
-        /* the issue asks 1e-10 against references, 1e-12 of the root itself */
+        /* the references are tabulated to 1e-10; the root itself must hold to 1e-12 */
         cr_assert(REL(k * r->depth, r->kh) < 1e-12, "case %zu: kh %.17g vs %.17g", i,
                   k * r->depth, r->kh);
         cr_assert(sph_wave_evanescent_number(r->omega, r->depth, G, 1, &kn) == SPH_OK, "n1");

@@ -51,7 +51,8 @@ def test_still_water_stays_still(still):
     info = common_files(out)
     m = info["metrics"]
     assert os.path.exists(os.path.join(out, "plot.png"))
-    # 2% of sqrt(gH) is the bound of the issue; a settled lattice gives ~0.4%
+    # 2% of sqrt(gH), where spurious currents start to carry particles off
+    # the lattice; a settled lattice gives ~0.4%
     assert m["max_speed_over_sqrt_gh"] < 0.02
     # measured +0.4% at mid-depth (h = 1.98 dx); the bound is the size of the
     # free-surface offset rho g dx/2 (4.4% here) that a pressure bug would add
@@ -72,7 +73,7 @@ def test_dam_break_front_follows_martin_moyce(dam):
     assert header == "t [s],x_front [m]"
     front = np.loadtxt(os.path.join(out, "front.csv"), delimiter=",", skiprows=1)
     assert front[0, 1] == pytest.approx(0.25 - 0.005, abs=1e-9)  # x_front = a at t = 0
-    # the issue's bound: within 10% of the experiment for T <= 3 (measured
+    # within 10% of the experiment for T <= 3, its own scatter (measured
     # max 5.3%, mean 2.2%)
     assert m["front_error_max_T_le_3"] < 0.10
 
@@ -86,7 +87,7 @@ def test_standing_wave_period(standing):
     out, res = standing
     m = common_files(out)["metrics"]
     assert m["n_periods"] >= 4
-    # The issue asks 3%; measured -0.65% at dx = 0.02 m with h = 1.98 dx
+    # 3%, the README's target; measured -0.65% at dx = 0.02 m with h = 1.98 dx
     # (-3.5% at h = 1.41 dx, docs/numerics.md section 7)
     assert abs(m["period_error"]) < 0.03
     assert m["first_crest_m"] == pytest.approx(m["theory_crest_m"], rel=0.1)
@@ -103,7 +104,7 @@ def test_wave_flume_makes_the_target_wave(flume):
     out, res = flume
     m = common_files(out)["metrics"]
     assert os.path.exists(os.path.join(out, "plot.png"))
-    # the issue's bound at the first gauge (measured -1.1% at dx 0.04 m);
+    # 10% at the first gauge, the README's target (measured -1.1% at dx 0.04 m);
     # at 6.4 m, five wavelengths on, measured -2.4%: 15% flags a return of
     # the kernel-width decay (-36% at h = 1.41 dx)
     assert abs(m["gauge1_height_error"]) < 0.10
@@ -124,7 +125,7 @@ def sponge_variant(v, tmp_path_factory):
 
 
 def test_sponge_layer_absorbs(tmp_path_factory):
-    # the issue's coarse bound (measured 0.043; 0.05 is the paper's)
+    # twice the paper's 0.05 at this coarse dx (measured 0.051)
     assert sponge_variant("with_zone", tmp_path_factory)["reflection_coefficient"] < 0.1
 
 

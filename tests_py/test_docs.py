@@ -47,10 +47,20 @@ def test_model_equation_lines_cite_their_equation():
             assert f"Eq. {m.group(1)}" in src, f"{ref}:{line} does not cite Eq. {m.group(1)}"
 
 
-@pytest.mark.parametrize("path", DOCS, ids=os.path.basename)
+SOURCES = sorted(glob.glob(os.path.join(ROOT, "python", "sphtank", "*.py")) +
+                 glob.glob(os.path.join(ROOT, "libsph", "*.[ch]")) +
+                 glob.glob(os.path.join(ROOT, "include", "sph", "*.h")) +
+                 glob.glob(os.path.join(ROOT, "cases", "*.py")) +
+                 glob.glob(os.path.join(ROOT, "bench", "*.py")) +
+                 glob.glob(os.path.join(ROOT, "tests_c", "*.[ch]")) +
+                 [p for p in glob.glob(os.path.join(ROOT, "tests_py", "*.py"))
+                  if not p.endswith("test_docs.py")])
+
+
+@pytest.mark.parametrize("path", DOCS + SOURCES, ids=lambda p: os.path.relpath(p, ROOT))
 def test_nothing_cites_outside_the_repository(path):
     t = text(path)
-    assert "../shared" not in t and "DESIGN.md" not in t
+    assert "../shared" not in t and "DESIGN" not in t
     assert not re.search(r"\bissue ?#?\d+|the issue'?s?\b", t, re.I), "cites an issue"
 
 

@@ -292,7 +292,7 @@ def mean_level(r, names, t0, t1):
 
 @slow
 def test_still_water_for_60_s():
-    # 20 particles across the depth, the bound of 1 mm. Measured
+    # 20 particles across the depth; 1 mm, a gauge's resolution. Measured
     # +0.11 mm (+1.7 mm while the filter still re-pressurised every surface
     # row, docs/numerics.md section 9); under 1 mm over 60 s at this
     # resolution only (dx = 0.02 m: +2.1 mm, from the rows the walls reach).

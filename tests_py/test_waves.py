@@ -34,7 +34,7 @@ def test_bad_wave_arguments_raise():
 
 def test_absorbing_formula_without_reflection_is_the_plain_piston():
     """With eta_m = A C0 cos(wt) + D A sin(wt) (no reflection), Eq. 26 gives
-    the plain piston velocity A w cos(wt) (DESIGN section 4)."""
+    the plain piston velocity A w cos(wt)."""
     wave = RegularWave(0.08, 1.5)
     p = Paddle("piston", 0.0, 0.0, 0.8, 0.45, wave, absorbing=True, drift_time=0.0,
                ramp_periods=0.0)
