@@ -19,6 +19,11 @@ def run_case(name, tmp_path_factory, **kw):
     return out, results
 
 
+def variant_metrics(out, variant):
+    with open(os.path.join(out, variant, "run.json")) as fh:
+        return json.load(fh)["metrics"]
+
+
 def variant_summary(out, variants):
     """The top-level run.json of a case with variants, after checking that
     it lists exactly these."""
@@ -303,6 +308,9 @@ def test_broadband_absorber_absorbs_an_irregular_sea(tmp_path_factory):
     assert abs(top["broadband_hm0_vs_zone"]) < 0.05
     # a paddle that does not absorb sends it all back: the sea grows (+76%)
     assert top["general_hm0_vs_zone"] > 0.2
+    # the absorbing paddle stays put: within 5% of its stroke (measured 0.4%
+    # over these 70 periods, 0.05% over 500 in results/absorbing_irregular_500tp)
+    assert abs(variant_metrics(out, "broadband")["paddle_mean_over_stroke"]) < 0.05
 
 
 def test_absorbing_irregular_short_run(tmp_path_factory):
