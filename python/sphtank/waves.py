@@ -147,6 +147,10 @@ def evanescent_sum(omega: float, depth: float, g: float = G) -> float:
     return _out(lib.sph_wave_evanescent_sum, *_wave(omega, depth, g))
 
 
+def _period_wave_number(period, depth, g):
+    return wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True), depth, g)
+
+
 def wavelength(period: float, depth: float, g: float = G) -> float:
     """The linear wavelength.
 
@@ -164,8 +168,7 @@ def wavelength(period: float, depth: float, g: float = G) -> float:
     float
         2 pi / k [m].
     """
-    return 2.0 * math.pi / wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True),
-                                       depth, g)
+    return 2.0 * math.pi / _period_wave_number(period, depth, g)
 
 
 def group_velocity(period: float, depth: float, g: float = G) -> float:
@@ -211,7 +214,7 @@ def stokes_second_harmonic(height: float, period: float, depth: float, g: float 
     float
         a2 [m].
     """
-    k = wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True), depth, g)
+    k = _period_wave_number(period, depth, g)
     kh = k * depth
     return height ** 2 * k / 16.0 * math.cosh(kh) * (2.0 + math.cosh(2.0 * kh)) / \
         math.sinh(kh) ** 3
@@ -238,7 +241,6 @@ def madsen_second_harmonic_stroke(height: float, period: float, depth: float,
     float
         X2 [m].
     """
-    k = wave_number(2.0 * math.pi / number("period", period, 0.0, lo_open=True), depth, g)
-    kh = k * depth
+    kh = _period_wave_number(period, depth, g) * depth
     m1 = piston_transfer(kh)
     return height ** 2 / (32.0 * depth) * (3.0 * math.cosh(kh) / math.sinh(kh) ** 3 - 2.0 / m1)
