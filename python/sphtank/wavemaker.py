@@ -119,6 +119,7 @@ class Paddle:
         self.stroke = 0.0    # displacement amplitude at the still-water level [m]
         self.c0 = self.d = self.k = None
         self.signal = None   # a SIGNALS wave, set up for this depth
+        self._broadband = None  # the broadband gain's filter, fitted on first use
         if isinstance(wave, SIGNALS):
             self.signal = wave.setup(self.depth, g)
             period = wave.peak_period()
@@ -163,7 +164,7 @@ class Paddle:
 
     def broadband(self):
         """The broadband absorber's filter, fitted once per paddle."""
-        if getattr(self, "_broadband", None) is None:
+        if self._broadband is None:
             lo, hi = self.band()
             f_peak = 1.0 / (self.signal.peak_period() if self.signal is not None
                             else self.wave.period)
