@@ -7,7 +7,7 @@ import pytest
 
 import sphtank as st
 from sphtank import analysis, waves
-from sphtank.wavemaker import DrivenController, Paddle
+from sphtank.wavemaker import AbsorbingController, DrivenController, Paddle
 
 DEPTH = 0.45
 
@@ -235,3 +235,26 @@ def test_harmonics_recovers_each_amplitude():
     assert np.angle(z[0]) == pytest.approx(-0.3, abs=1e-7)
     assert abs(z[1]) == pytest.approx(0.004, abs=1e-9)
     assert abs(z[2]) < 1e-9
+
+
+def test_absorbing_target_gives_each_component_its_own_evanescent_term():
+    # a second-order wave has two components whose D differ; the elevation an
+    # absorbing piston expects at its face is the progressive one plus
+    # D(w) X1 + D(2w) X2 (Eq. 26 per component), and only the paddle's
+    # departure from its own motion takes D at the peak frequency
+    p = Paddle("piston", 0.0, 0.0, 0.6, 0.3, wave=st.RegularWave(0.05, 2.0, order=2),
+               absorbing=True, drift_time=0.0)
+    c = AbsorbingController(p)
+    omega = math.pi
+    d1, d2 = (waves.evanescent_sum(w, 0.3) for w in (omega, 2 * omega))
+    assert abs(d2) > 2 * abs(d1)  # the distinction matters
+    x1 = 0.025 / waves.piston_transfer(waves.wave_number(omega, 0.3) * 0.3)
+    x2 = waves.madsen_second_harmonic_stroke(0.05, 2.0, 0.3)
+    for t in np.linspace(p.ramp + 0.1, p.ramp + 3.0, 7):
+        s1, s2 = x1 * math.sin(omega * t), x2 * math.sin(2 * omega * t)
+        eta = float(p.signal.elevation(t, p.ramp)[0])
+        expected, u_t = c.target(t, s1 + s2)
+        assert expected == pytest.approx(eta + d1 * s1 + d2 * s2, abs=1e-12)
+        assert c.target(t, s1 + s2 + 0.01)[0] == pytest.approx(expected + p.d * 0.01, abs=1e-12)
+        # a face that reads what is expected leaves the plain velocity (no drift term)
+        assert c.command(t, s1 + s2, expected, 1e-4) == pytest.approx(u_t, abs=1e-12)

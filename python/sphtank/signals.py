@@ -95,7 +95,15 @@ class _Components:
         self.kh = k * depth
         self.c0 = np.array([waves.piston_transfer(x) for x in self.kh])
         self.stroke_amp = self.amp / self.c0  # displacement amplitude per component
+        self._set_face()
         return self
+
+    def _set_face(self):
+        """The coefficients of face(): each component's D (Eq. 26) at its own
+        frequency, since D grows tenfold from fp to 2 fp."""
+        d = np.array([waves.evanescent_sum(w, self.depth, self.g) for w in self.omega])
+        self._face_cos = np.stack([self.amp, self.stroke_amp * self.omega])
+        self._face_sin = np.stack([self.stroke_amp, self.stroke_amp * d])
 
     def _sum(self, t, coef):
         t = np.atleast_1d(np.asarray(t, dtype=float))
@@ -116,6 +124,17 @@ class _Components:
         _, s = self._sum(t, self.stroke_amp)
         r, dr = _ramp(t, ramp)
         return r * c + dr * s
+
+    def face(self, t, ramp=0.0):
+        """What an absorbing paddle needs at time t, from one evaluation of
+        the phases: the progressive elevation at the face, the velocity, the
+        displacement X and the evanescent elevation sum_i D_i X_i the motion
+        makes at the face (Eq. 26's D X, component by component)."""
+        ph = self.omega * t + self.phase
+        (eta, u_c), (x, evan) = self._face_cos @ np.cos(ph), self._face_sin @ np.sin(ph)
+        r, dr = _ramp(t, ramp)
+        r, dr = float(r), float(dr)
+        return r * eta, r * u_c + dr * x, r * x, r * evan
 
     def max_stroke(self):
         """Largest |X| over one repeat period of the signal (a bound for the
@@ -384,6 +403,7 @@ class StokesSecond(_Components):
         self.x2 = waves.madsen_second_harmonic_stroke(self.height, self.tp, depth, g)
         self.amp = np.array([0.5 * self.height, self.a2])
         self.stroke_amp = np.array([0.5 * self.height / self.c0, self.x2])
+        self._set_face()
         self.ursell = self.height * (2.0 * math.pi / k) ** 2 / depth ** 3
         return self
 

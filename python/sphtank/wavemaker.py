@@ -424,27 +424,31 @@ class AbsorbingController:
             out["filter"] = self.filter.state()
         return out
 
-    def target(self, t):
-        """(eta_target at the face, u_target) of the generated wave at time t."""
+    def target(self, t, x_disp):
+        """(the elevation the face should see, u_target) of the generated wave
+        at time t with the paddle at x_disp: the progressive elevation plus
+        the evanescent one, D X (Eq. 26). A signal's own motion X_t gets each
+        component's D; only the absorbing part of the motion, x_disp - X_t,
+        takes D at the peak frequency."""
         if self.p.signal is not None:
-            sig = self.p.signal
-            return (float(sig.elevation(t, self.p.ramp)[0]),
-                    float(sig.velocity(t, self.p.ramp)[0]))
+            eta, u, x_t, evan = self.p.signal.face(t, self.p.ramp)
+            return eta + evan + self.p.d * (x_disp - x_t), u
         r, dr = ramp(t, self.p.ramp)
         s, c = math.sin(self.omega * t), math.cos(self.omega * t)
-        return r * self.amp * self.p.c0 * c, dr * self.amp * s + r * self.amp * self.omega * c
+        return (r * self.amp * self.p.c0 * c + self.p.d * x_disp,
+                dr * self.amp * s + r * self.amp * self.omega * c)
 
     def command(self, t, x_disp, eta_measured, dt):
         """Paddle velocity for the coming step from the paddle displacement
         and the elevation measured at its face. The feedback acts on the
         waves, not on the mean level: a set-up of a millimetre would otherwise
         walk the paddle away by centimetres (gain times drift time)."""
-        eta_t, u_t = self.target(t)
+        eta_t, u_t = self.target(t, x_disp)
         a = min(1.0, dt / self.filter_time)
         if self.p.drift_time > 0.0:
             self.eta_mean += a * (eta_measured - self.eta_mean)
             self.x_mean += a * (x_disp - self.x_mean)
-        error = eta_t + self.p.d * x_disp - (eta_measured - self.eta_mean)  # Eq. 26
+        error = eta_t - (eta_measured - self.eta_mean)  # Eq. 26
         u = u_t + (self.gain * error if self.filter is None else self.filter.output(error, t))
         if self.p.drift_time > 0.0:
             u -= self.x_mean / self.p.drift_time
