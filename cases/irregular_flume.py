@@ -5,8 +5,10 @@ is separated from the reflected one at the array (least squares in
 frequency) and its Hm0 and Tp compared with the target; the record covers
 one repeat period of the signal, 150 peak periods.
 
-The paddle absorbs with the exact gain of Eq. 26 at the peak frequency;
-that gain is right at fp only (see docs/validation.md)."""
+The paddle absorbs with the exact gain of Eq. 26 at the peak frequency
+(right at fp only) and each component's own evanescent term; run.json
+gives the incident energy band by band against the target's (see
+docs/validation.md)."""
 import numpy as np
 
 from sphtank import analysis, waves
@@ -25,11 +27,26 @@ ARRAY = (2.0, 2.26, 2.66)
 # components: 150 Tp repeat period means df = 1 / (150 Tp) over 2.5 fp
 N_COMPONENTS = int(round((BAND[1] - BAND[0]) * PEAK_PERIODS * TP))
 WARM_UP = 15.0  # [s]: the slowest component in the band reaches the array, the ramp is done
+# where the incident energy goes missing: the peak's propagation loss and the
+# short components the particle spacing cannot carry (in peak frequencies)
+ENERGY_BANDS = ((0.5, 0.8), (0.8, 1.2), (1.2, 2.0), (2.0, 3.0))
 
 
 def sea(seed=0):
     return IrregularWave(HS, TP, spectrum="jonswap", gamma=GAMMA, seed=seed, n=N_COMPONENTS,
                          f_min=BAND[0], f_max=BAND[1])
+
+
+def energy_by_band(sep):
+    """Incident energy over the target's in each of ENERGY_BANDS."""
+    f, s = sep["f"], sep["S_incident"]
+    target = sea()
+    fp = 1.0 / TP
+    out = {}
+    for lo, hi in ENERGY_BANDS:
+        k = (f >= lo * fp) & (f < hi * fp) & np.isfinite(s)
+        out[f"{lo:g}-{hi:g} fp"] = float(np.sum(s[k]) / np.sum(target.density(f[k])))
+    return out
 
 
 def linear_hm0(x, t0, t1, dt=0.05):
@@ -81,6 +98,7 @@ class IrregularFlume(Case):
                 "hm0_incident_vs_linear_window": sep["hm0_incident"] / linear - 1.0,
                 "tp_s": sp["tp"], "tp_error": sp["tp"] / TP - 1.0,
                 "hm0_gauge1_m": sp["hm0"], "tm_10_s": sp["tm_10"], "tm02_s": sp["tm02"],
+                "incident_energy_over_target": energy_by_band(sep),
                 "kr": sep["kr"], "h_third_gauge1_m": ws["h_third"],
                 "h_max_gauge1_m": ws["h_max"], "n_waves_gauge1": ws["n_waves"],
                 "paddle_mean_m": float(np.nanmean(pad[result.t >= t0])),
