@@ -114,10 +114,13 @@ static size_t crossed_edge(const sph_solid *sol, double ax, double az, double bx
 
 /* A particle that ended inside sol more than `layer` (half a spacing: the
  * line of the first wall particles) behind the edge its path crossed has got
- * past the wall's pressure. It is mirrored back across that line (ending
- * between it and the surface, where the pressure acts) and loses its
- * velocity into the wall. Returns 1 if it was moved. Shallower particles are
- * the wall's pressure's to push back, as without an outline. */
+ * past the wall's pressure. It is put back in front of the surface, as far
+ * out as it went past that line (at most a layer), where fluid particles
+ * stand, and loses its velocity into the wall. Mirrored across the layer's
+ * line instead, returned particles settled on top of the first wall
+ * particles, over-dense, and a long breaking run lost its mean level there
+ * (docs/numerics.md section 13). Returns 1 if it was moved. Shallower
+ * particles are the wall's pressure's to push back, as without an outline. */
 static int put_back(const sph_solid *sol, double layer, double ax, double az, double *x,
                     double *z, double *u, double *w)
 {
@@ -130,7 +133,7 @@ static int put_back(const sph_solid *sol, double layer, double ax, double az, do
     double out, vn;
     if (!(past > 0.0))
         return 0;
-    out = past + fmin(past, layer);
+    out = past + layer + fmin(past, layer);
     *x += out * nx;
     *z += out * nz;
     vn = *u * nx + *w * nz;

@@ -1,5 +1,5 @@
 /* Solids the fluid may not enter: a particle thrown at one is put back in
- * front of the first layer of wall particles, whatever the boundary model,
+ * front of the solid's surface, whatever the boundary model,
  * and calm water is left exactly as it was. */
 #include <criterion/criterion.h>
 #include <math.h>
@@ -63,6 +63,7 @@ static void thrown_at_the_bed(int boundary)
     sph_stats st;
     double x, z, u, w, x1, z1;
     int32_t h = -1;
+    long before = 0;
     int k;
     cr_assert(sph_sim_add_solid(sim, 4, bx, bz, &h) == SPH_OK, "%s", sph_last_error());
     cr_assert(h == 0 && sph_sim_solid_count(sim) == 1);
@@ -73,8 +74,13 @@ static void thrown_at_the_bed(int boundary)
         fluid_particle(sim, &x, &z, &u, &w);
         /* never past the first layer's line, half a spacing into the bed */
         cr_assert(z >= -0.01, "step %d: particle at z = %g, past the first layer", k, z);
+        sph_sim_stats(sim, &st);
+        /* a step that put it back leaves it in front of the surface, not
+         * on top of the first wall particles */
+        cr_assert(st.wall_returns == before || z >= 0.0,
+                  "step %d: put back to z = %g, inside the bed", k, z);
+        before = st.wall_returns;
     }
-    sph_sim_stats(sim, &st);
     cr_assert(st.wall_returns >= 1, "returns %ld", st.wall_returns);
     cr_assert(st.n_excluded == 0, "nothing excluded (%zu)", st.n_excluded);
     /* the velocity into the bed is gone; along it the particle keeps going */

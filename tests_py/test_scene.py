@@ -62,17 +62,22 @@ def test_the_bed_walls_and_solids_become_outlines_that_hold_every_particle():
     s.solid(dike, name="dike")
     s.fill()
     b = s.build()
-    # the bed, the wall behind the paddle's bed, the right wall and the dike;
-    # the paddle moves, so it is none
-    assert len(b.outlines) == 4
+    # the tank (bed, the wall behind the paddle's bed, the right wall) in one
+    # piece, and the dike; the paddle moves, so it is none
+    assert len(b.outlines) == 2
     assert np.allclose(b.outlines[-1], dike)
     fluid = np.column_stack([b.x[b.kind == FLUID], b.z[b.kind == FLUID]])
     for poly in b.outlines:
         assert not np.any(geometry.inside_polygon(fluid, poly)), "fluid starts inside"
-    # the bed's outline reaches under the paddle's whole stroke and to the far wall
-    bed = b.outlines[0]
-    under = b.x[(b.kind == BOUNDARY) & (b.z < 0)]
-    assert bed[:, 0].min() <= under.min() and bed[:, 0].max() >= under.max()
+    # every wall particle, under the paddle's whole stroke and at the far
+    # wall, lies inside the tank's outline, and ten wall thicknesses from its
+    # outer edges: the nearest edge to any of them is a face the water touches
+    tank = b.outlines[0]
+    wall = np.column_stack([b.x[b.kind == BOUNDARY], b.z[b.kind == BOUNDARY]])
+    wall = wall[((wall[:, 1] < 0.0) | (wall[:, 0] > 1.0)) & (wall[:, 1] < 0.39)]  # bed, right wall
+    assert np.all(geometry.inside_polygon(wall, tank))
+    assert tank[:, 0].min() < wall[:, 0].min() - 0.5 and tank[:, 1].min() < -0.5
+    assert tank[:, 0].max() > wall[:, 0].max() + 0.5
     assert s.physics(no_penetration=False).build().outlines == []
 
 

@@ -3,8 +3,8 @@
  * pushed through the wall layers. Registered solid outlines stop that: a
  * fluid particle that ends a stage of the step more than half a spacing
  * inside a solid (past the first layer of wall particles, where the wall's
- * pressure has failed to hold it) is mirrored back across that layer's line
- * and loses its velocity into the wall. Particles that stay in front of the
+ * pressure has failed to hold it) is put back in front of the surface and
+ * loses its velocity into the wall. Particles that stay in front of the
  * first layer are left to the wall's pressure, so calm runs are unchanged;
  * a run counts the particles put back (sph_stats.wall_returns). */
 #ifndef SPH_SOLIDS_H

@@ -765,26 +765,34 @@ class Scene:
                      level=self.level, scene=self.describe())
 
     def _outlines(self, tank):
-        """The solids the fluid may not enter: the bed, the tank's walls (as
-        thick as their layers; behind a paddle at the tank's start, a wall at
-        the end of the bed behind it) and every solid()."""
+        """The solids the fluid may not enter: the tank (bed and walls; behind
+        a paddle at the tank's start, a wall at the end of the bed behind it)
+        as one outline, and every solid(). The tank's outline reaches far
+        behind its inner faces: a particle found deep in it is put back
+        through the nearest edge, which must then be a face the water
+        touches. Outlines as thin as the wall layers had outer and inner
+        edges close together at the corners, and particles were put back
+        out through the far side of a wall or the bed."""
         dx, nl = self.dx, self.wall_layers
         x0, x1, top = tank["x0"], tank["x1"], self.bed + tank["height"]
         behind = max([dx] + [4.0 * p.stroke + 0.1 * self.depth for p in self.paddles])
-        lo, thick = self.bed - (nl + 1) * dx, (nl + 1) * dx
-        left, right = x0 - behind - thick, x1 + thick
-
-        def box(xa, za, xb, zb):
-            return np.array([(xa, za), (xb, za), (xb, zb), (xa, zb)])
-        out = [box(left, lo, right, self.bed)]
+        thick = (nl + 1) * dx
+        deep = 10.0 * thick
+        lo = self.bed - deep
         if any(abs(p.x - x0) < 1e-9 for p in self.paddles):
             # water that splashes over the paddle stays behind it, on the bed
-            out.append(box(left - thick, lo, left, top))
+            left = x0 - behind - thick
+            pts = [(left - deep, top), (left, top), (left, self.bed)]
         elif tank["left_wall"]:
-            out.append(box(x0 - thick, lo, x0, top))
+            pts = [(x0 - deep, top), (x0, top), (x0, self.bed)]
+        else:
+            pts = [(x0 - behind - thick, self.bed)]
         if tank["right_wall"]:
-            out.append(box(x1, lo, x1 + thick, top))
-        return out + [s["poly"] for s in self._solids]
+            pts += [(x1, self.bed), (x1, top), (x1 + deep, top)]
+        else:
+            pts += [(x1 + thick, self.bed)]
+        pts += [(pts[-1][0], lo), (pts[0][0], lo)]
+        return [np.array(pts)] + [s["poly"] for s in self._solids]
 
     def _config(self, xmin, xmax, zmin, zmax):
         o = self.options
