@@ -11,12 +11,20 @@ import sphtank as st
 G = 9.81
 
 
-def flume(**physics):
+def flume(absorbing=True, **physics):
     s = st.Scene(dx=0.05, depth=0.4)
     s.tank(length=4.0, height=0.8)
-    s.piston(wave=st.RegularWave(0.05, 1.5))
+    s.piston(wave=st.RegularWave(0.05, 1.5), absorbing=absorbing)
     s.fill()
     return s.physics(**physics)
+
+
+def celerity():
+    return (2 * math.pi / 1.5) / st.waves.wave_number(2 * math.pi / 1.5, 0.4)
+
+
+def at_mach_0_1(speed):
+    return math.ceil(2 * speed / (0.1 * math.sqrt(G * 0.4))) / 2
 
 
 def test_calm_waves_keep_the_floor_of_ten():
@@ -41,11 +49,21 @@ def test_a_wave_on_a_beach_gets_its_breaking_crest():
     s = flume()
     s.solid([(2.0, 0.0), (4.0, 0.6), (4.0, 0.0)], name="beach")
     b = s.build()
-    k = st.waves.wave_number(2 * math.pi / 1.5, 0.4)
-    jet = 1.5 * (2 * math.pi / 1.5) / k  # 1.5 x the celerity
     assert "sloping face of solid 'beach'" in b.sound["reason"]
-    assert b.config["coefsound"] == pytest.approx(math.ceil(2 * jet / (0.1 * math.sqrt(G * 0.4))) / 2)
+    assert b.config["coefsound"] == pytest.approx(at_mach_0_1(1.8 * celerity()))
     assert b.config["coefsound"] > 10.0
+
+
+def test_a_paddle_that_does_not_absorb_in_a_closed_tank_gets_the_collapse():
+    # nothing takes the energy out: the standing wave grows until it
+    # collapses, with splashes at 3 celerities (measured up to 2.9)
+    b = flume(absorbing=False).build()
+    assert "grows until it collapses" in b.sound["reason"]
+    assert b.config["coefsound"] == pytest.approx(at_mach_0_1(3.0 * celerity()))
+    # a damping zone takes it out again
+    s = flume(absorbing=False)
+    s.damping_zone(3.0, 4.0)
+    assert s.build().config["coefsound"] == 10.0
 
 
 def test_a_vertical_wall_is_not_a_beach():

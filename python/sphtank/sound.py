@@ -6,10 +6,15 @@ puts that speed at Mach 0.1, never below 10 (still water's hydrostatic
 compression 1/coefsound^2 is 1% there):
 
 - a paddle's wave that breaks (steeper than half the Miche limit, or meeting
-  a sloping face or a submerged crest): its breaking crest, 1.5 times the
-  celerity at the peak period (a plunging jet runs a little faster than the
-  crest); otherwise the orbital speed at the crest of its standing wave
+  a sloping face or a submerged crest): its breaking crest, 1.8 times the
+  celerity at the peak period (a plunging jet runs faster than the crest:
+  1.65 celerities measured in the overtopping_irregular case); otherwise the orbital speed at the crest of its standing wave
   against a wall, omega H coth(kd);
+- a paddle that does not absorb in a tank closed by a wall with no damping
+  zone or beach: nothing takes the energy out, the standing wave grows until it
+  collapses, and its jets and splashes reach 3 celerities (measured: 2.0 c
+  at dx 0.04 m, 2.9 c at 0.025 m in the absorbing_wavemaker case's general
+  paddle);
 - water above a dry part of the tank that lies lower than the water's top
   (a dam break's column, the lee of a dike): the front of a dam break of
   that height on a dry bed, 2 sqrt(g drop) (Ritter);
@@ -29,7 +34,8 @@ from .wavemaker import RegularWave
 
 MACH = 0.1
 MIN_COEFSOUND = 10.0
-JET = 1.5           # a breaking crest's speed, in celerities
+JET = 1.8           # a breaking crest's speed, in celerities
+STANDING_JET = 3.0  # a collapsing resonant standing wave's splashes, in celerities
 HMAX_OVER_HS = 1.86  # the highest of ~1000 Rayleigh-distributed waves
 BREAKING_DEPTH = 0.78  # a wave breaks where H exceeds 0.78 of the depth
 
@@ -118,6 +124,11 @@ def choose(scene, tank, fluid, u, w):
         if where:
             speeds.append((JET * c, f"the {h:.3g} m wave {where}: {JET:g} x its celerity "
                                     f"{c:.3g} m/s"))
+        elif not p.absorbing and not scene.zones and tank["right_wall"]:
+            speeds.append((STANDING_JET * c, f"the paddle does not absorb and the tank has a "
+                                             f"wall and no damping zone: its standing wave "
+                                             f"grows until it collapses, {STANDING_JET:g} x "
+                                             f"the celerity {c:.3g} m/s"))
         else:
             orbital = _omega(p.wave) * h / math.tanh(k * d)
             speeds.append((orbital, f"the {h:.3g} m wave's orbital speed at a wall, "
