@@ -9,10 +9,13 @@ The paddle absorbs with the exact gain of Eq. 26 at the peak frequency
 (right at fp only) and each component's own evanescent term; run.json
 gives the incident energy band by band against the target's (see
 docs/validation.md)."""
+import os
+
 import numpy as np
 
-from sphtank import analysis, waves
+from sphtank import analysis, output, waves
 from sphtank.case import Case, main
+from sphtank.runner import RunResult
 from sphtank.plots import figure, save
 from sphtank.scene import Scene
 from sphtank.signals import IrregularWave
@@ -35,6 +38,12 @@ ENERGY_BANDS = ((0.5, 0.8), (0.8, 1.2), (1.2, 2.0), (2.0, 3.0))
 def sea(seed=0):
     return IrregularWave(HS, TP, spectrum="jonswap", gamma=GAMMA, seed=seed, n=N_COMPONENTS,
                          f_min=BAND[0], f_max=BAND[1])
+
+
+def incident(result):
+    """The incident/reflected separation at the array over the record."""
+    recs = [result.column(f"eta_x{x:.2f}") for x in ARRAY]
+    return analysis.incident_reflected(result.t, recs, ARRAY, DEPTH, t0=WARM_UP, f_band=BAND)
 
 
 def energy_by_band(sep):
@@ -60,22 +69,42 @@ def linear_hm0(x, t0, t1, dt=0.05):
 
 
 class IrregularFlume(Case):
+    """calibrate_from: the folder of a finished run of this case; the sea is
+    then corrected component by component for the incident spectrum that
+    run measured at the array (IrregularWave.calibrated), as a laboratory
+    calibrates its paddle signal."""
     name = "irregular_flume"
     description = "JONSWAP sea (Hs 0.06 m, Tp 1.4 s) in the paper's flume: incident Hm0, Tp"
     coarse_dx = 0.04
     output_every = 2.0
     gauge_every = 0.05
     t_end = WARM_UP + PEAK_PERIODS * TP
-    assumptions = {"depth_m": DEPTH, "flume_length_m": LENGTH, "zone_m": ZONE,
+    base_assumptions = {"depth_m": DEPTH, "flume_length_m": LENGTH, "zone_m": ZONE,
                    "spectrum": "JONSWAP", "hs_m": HS, "tp_s": TP, "gamma": GAMMA,
                    "components": N_COMPONENTS, "band_hz": BAND, "gauge_array_m": ARRAY,
                    "window": f"{WARM_UP} s to the end (one repeat period of the signal)",
                    "absorption": "Eq. 26, exact gain at the peak frequency"}
 
+    def __init__(self, calibrate_from=None):
+        self.calibrate_from = calibrate_from
+
+    @property
+    def assumptions(self):
+        if self.calibrate_from is None:
+            return self.base_assumptions
+        return dict(self.base_assumptions, calibrated_from=os.path.abspath(self.calibrate_from))
+
+    def wave(self):
+        if self.calibrate_from is None:
+            return sea()
+        header, table = output.read_csv(os.path.join(self.calibrate_from, "gauges.csv"))
+        sep = incident(RunResult(self.calibrate_from, header, table, {}, None))
+        return sea().calibrated(sep["f"], sep["S_incident"])
+
     def scene(self, dx, variant, paper):
         s = Scene(dx=dx, depth=DEPTH, name=self.name)
         s.tank(length=LENGTH, height=DEPTH + 0.35)
-        s.piston(wave=sea(), absorbing=True)
+        s.piston(wave=self.wave(), absorbing=True)
         s.fill()
         s.damping_zone(LENGTH - ZONE, LENGTH)
         for x in ARRAY:
@@ -86,7 +115,7 @@ class IrregularFlume(Case):
         t0 = WARM_UP
         t1 = float(result.t[-1])
         recs = [result.column(f"eta_x{x:.2f}") for x in ARRAY]
-        sep = analysis.incident_reflected(result.t, recs, ARRAY, DEPTH, t0=t0, f_band=BAND)
+        sep = incident(result)
         sp = analysis.spectrum(result.t, recs[0], t0=t0, segment=30.0)
         ws = analysis.wave_statistics(result.t, recs[0], t0=t0)
         pad = result.column("paddle_x")

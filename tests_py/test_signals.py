@@ -258,3 +258,38 @@ def test_absorbing_target_gives_each_component_its_own_evanescent_term():
         assert c.target(t, s1 + s2 + 0.01)[0] == pytest.approx(expected + p.d * 0.01, abs=1e-12)
         # a face that reads what is expected leaves the plain velocity (no drift term)
         assert c.command(t, s1 + s2, expected, 1e-4) == pytest.approx(u_t, abs=1e-12)
+
+
+def test_calibration_corrects_each_component_by_what_the_flume_made():
+    w = st.IrregularWave(0.06, 1.4, n=300, seed=2)
+    f = np.linspace(0.2, 5.0, 2000)
+    # a flume that made the target exactly leaves the sea as it was
+    same = w.calibrated(f, w.density(f))
+    assert np.allclose(same.amp, w.amp, rtol=1e-12)
+    # one that made 64% of the energy everywhere needs 1.25 times the amplitudes
+    low = w.calibrated(f, 0.64 * w.density(f))
+    assert np.allclose(low.amp / w.amp, 1.25, rtol=1e-9)
+    assert np.array_equal(low.phase, w.phase) and np.array_equal(w.amp, st.IrregularWave(
+        0.06, 1.4, n=300, seed=2).amp)  # the original is left as it was
+    # the target stays the same sea; a second pass multiplies the gains
+    assert np.allclose(low.density(f), w.density(f))
+    twice = low.calibrated(f, 0.64 * w.density(f))
+    assert np.allclose(twice.calibration_gain, 1.5625, rtol=1e-9)
+    # gains are bounded: nearly nothing made asks for at most 2
+    assert np.allclose(w.calibrated(f, 1e-6 * w.density(f)).calibration_gain, 2.0)
+    # a set-up wave's paddle motion follows the new amplitudes
+    ws = st.IrregularWave(0.06, 1.4, n=300, seed=2).setup(DEPTH, waves.G)
+    wl = ws.calibrated(f, 0.64 * w.density(f))
+    assert np.allclose(wl.stroke_amp, 1.25 * ws.stroke_amp, rtol=1e-9)
+    assert wl.describe()["calibration_gain"]["max"] == pytest.approx(1.25)
+
+
+def test_bad_calibration_input_is_named():
+    w = st.IrregularWave(0.06, 1.4)
+    f = np.linspace(0.2, 5.0, 100)
+    with pytest.raises(ValueError, match="same length"):
+        w.calibrated(f, f[:-1])
+    with pytest.raises(ValueError, match="must bracket 1"):
+        w.calibrated(f, w.density(f), limits=(1.2, 2.0))
+    with pytest.raises(ValueError, match="fewer than 8 frequencies"):
+        w.calibrated(np.linspace(10, 20, 100), np.ones(100))

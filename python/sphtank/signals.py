@@ -9,6 +9,7 @@ Biesel transfer function C0(kh) of its own frequency (the paper's Eq. 21).
 The paddle follows X(t) by its velocity, one step at a time (runner.py)."""
 from __future__ import annotations
 
+import copy
 import math
 import os
 import warnings
@@ -183,6 +184,7 @@ class IrregularWave(_Components):
         self.amp = np.sqrt(2.0 * s * self.df)
         self.omega = 2.0 * math.pi * f
         self.phase = np.random.default_rng(self.seed).uniform(0.0, 2.0 * math.pi, self.n)
+        self.calibration_gain = None  # per component, set by calibrated()
 
     def _shape(self, f):
         return _spectrum_shape(f, self.tp, self.spectrum, self.gamma)
@@ -204,12 +206,71 @@ class IrregularWave(_Components):
         m0 = float(np.sum(self._shape(fb)) * self.df)
         return (self.hs / 4.0) ** 2 / m0 * self._shape(np.asarray(f, dtype=float))
 
+    def calibrated(self, f: ArrayLike, s_incident: ArrayLike, smooth: float = 0.1,
+                   limits: tuple[float, float] = (0.5, 2.0)) -> IrregularWave:
+        """The same sea with each component's amplitude corrected for what a
+        flume made of it: one pass of a laboratory's iterative calibration.
+
+        The gain at each component is sqrt(S_target / S_incident), both
+        spectra averaged over a running band of smooth times fp (single
+        Fourier bins of a separated spectrum are noisy), clipped to limits
+        and interpolated; the phases, the target spectrum (density) and the
+        band stay. Calibrating a calibrated wave multiplies the gains.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies [Hz] of the measured incident spectrum.
+        s_incident : array_like
+            The incident spectrum the flume made from this wave [m2/Hz]
+            (``S_incident`` of :func:`sphtank.analysis.incident_reflected`);
+            NaN where it was not resolved.
+        smooth : float
+            Width of the running band, in peak frequencies.
+        limits : (float, float)
+            The smallest and largest amplitude gain.
+
+        Returns
+        -------
+        IrregularWave
+            The corrected wave, with ``calibration_gain`` per component.
+        """
+        from scipy.ndimage import uniform_filter1d
+        f = np.asarray(f, dtype=float)
+        s_inc = np.asarray(s_incident, dtype=float)
+        if f.ndim != 1 or f.shape != s_inc.shape or f.size < 8:
+            raise ValueError("calibration f and s_incident must be 1-D of the same length >= 8")
+        smooth = positive("calibration smooth", smooth, hi=10.0)
+        lo, hi = (positive("calibration limit", v) for v in limits)
+        if not lo < 1.0 < hi:
+            raise ValueError(f"calibration limits {limits} must bracket 1")
+        keep = (f >= self.f_min) & (f <= self.f_max) & np.isfinite(s_inc)
+        if keep.sum() < 8:
+            raise ValueError("the measured spectrum has fewer than 8 frequencies in the band "
+                             f"{self.f_min:g}-{self.f_max:g} Hz")
+        fk = f[keep]
+        width = max(1, int(round(smooth / self.tp / np.median(np.diff(fk)))))
+        target = uniform_filter1d(self.density(fk), width, mode="nearest")
+        made = uniform_filter1d(s_inc[keep], width, mode="nearest")
+        gain = np.clip(np.sqrt(target / np.maximum(made, 1e-30 * target.max())), lo, hi)
+        out = copy.copy(self)
+        g = np.interp(self.f, fk, gain)
+        out.amp = self.amp * g
+        out.calibration_gain = g if self.calibration_gain is None else self.calibration_gain * g
+        if hasattr(self, "depth"):  # set up already: the paddle motion follows the amplitudes
+            out.setup(self.depth, self.g)
+        return out
+
     def describe(self):
-        return {"type": "irregular", "hs_m": self.hs, "tp_s": self.tp,
-                "spectrum": self.spectrum, "gamma": self.gamma if self.spectrum == "jonswap"
-                else None, "seed": self.seed, "components": self.n,
-                "band_hz": [self.f_min, self.f_max], "repeat_period_s": self.repeat_period(),
-                "phases": "uniform random, numpy default_rng(seed)"}
+        out = {"type": "irregular", "hs_m": self.hs, "tp_s": self.tp,
+               "spectrum": self.spectrum, "gamma": self.gamma if self.spectrum == "jonswap"
+               else None, "seed": self.seed, "components": self.n,
+               "band_hz": [self.f_min, self.f_max], "repeat_period_s": self.repeat_period(),
+               "phases": "uniform random, numpy default_rng(seed)"}
+        gain = self.calibration_gain
+        if gain is not None:
+            out["calibration_gain"] = {"min": float(gain.min()), "max": float(gain.max())}
+        return out
 
     def check_breaking(self, depth, g=waves.G):
         steep, limit = _steepness(self.hs, self.tp, depth, g)
