@@ -28,7 +28,12 @@ def main():
     with open(os.path.join(a.run, "run.json")) as fh:
         dx = a.dx or json.load(fh)["dx_m"]
     case = IrregularFlume(calibrate_from=a.run)
-    case.run(a.out, dx=dx, threads=a.threads, checkpoint_every=a.checkpoint_every)
+    m = case.run(a.out, dx=dx, threads=a.threads, checkpoint_every=a.checkpoint_every)[None].metrics
+    if m is None:
+        raise SystemExit("the calibrated run's metrics could not be computed (see the warnings)")
+    print(f"calibrated: incident Hm0 {m['hm0_incident_error']:+.1%} of Hs, "
+          f"Tp {m['tp_error']:+.1%}; energy over the target's by band: "
+          + ", ".join(f"{k} {v:.2f}" for k, v in m["incident_energy_over_target"].items()))
 
 
 if __name__ == "__main__":

@@ -338,6 +338,20 @@ def test_irregular_flume_short_run(tmp_path_factory):
     assert abs(m["paddle_mean_over_stroke"]) < 0.1
 
 
+def test_irregular_flume_calibrates_from_a_finished_run():
+    # the committed default-resolution run made 25% of the energy above 2 fp
+    # and nearly all of it at the peak: the calibrated sea asks for the
+    # short components at up to the gain limit 2 and leaves the peak within 5%
+    case = load_case("irregular_flume")
+    run = os.path.join(os.path.dirname(__file__), "..", "results", "irregular_flume")
+    w = type(case)(calibrate_from=run).wave()
+    fp = 1.0 / w.tp
+    g = w.calibration_gain
+    assert np.all(g[w.f > 2.2 * fp] > 1.5) and np.all(g[w.f > 2.6 * fp] == 2.0)
+    assert abs(np.median(g[abs(w.f - fp) < 0.05 * fp]) - 1.0) < 0.05
+    assert np.array_equal(w.phase, case.wave().phase)
+
+
 def test_eurotop_discharge_follows_its_formula():
     import importlib.util
     spec = importlib.util.spec_from_file_location(
