@@ -106,6 +106,10 @@ class OvertoppingIrregular(Case):
         vol = result.column("crest_volume")
         w = t >= t0
         q = float((vol[w][-1] - vol[w][0]) / (t[w][-1] - t[w][0]))
+        # the flume keeps its water (no pump-back), so a level that falls
+        # raises the freeboard: EurOtop at the measured level tells the two apart
+        late = t >= t[-1] - 50.0
+        level = float(np.mean(recs[0][late]))
         mean, xi = eurotop_discharge(hm0, tm10, COT, RC)
         lo, _ = eurotop_discharge(hm0, tm10, COT, RC, z=-Z90)
         hi, _ = eurotop_discharge(hm0, tm10, COT, RC, z=Z90)
@@ -114,6 +118,8 @@ class OvertoppingIrregular(Case):
                 "q_m3_per_s_per_m": q, "q_eurotop_m3_per_s_per_m": mean,
                 "q_eurotop_90_low": lo, "q_eurotop_90_high": hi,
                 "q_over_eurotop": q / mean if mean > 0 else None,
+                "level_last_50s_m": level,
+                "q_eurotop_at_that_level": eurotop_discharge(hm0, tm10, COT, RC - level)[0],
                 "inside_eurotop_90": bool(lo <= q <= hi),
                 "overtopped_volume_m3_per_m": float(vol[-1])}
 
