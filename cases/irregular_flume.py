@@ -15,8 +15,8 @@ import numpy as np
 
 from sphtank import analysis, output, waves
 from sphtank.case import Case, main
-from sphtank.runner import RunResult
 from sphtank.plots import figure, save
+from sphtank.runner import RunResult
 from sphtank.scene import Scene
 from sphtank.signals import IrregularWave
 
@@ -80,10 +80,10 @@ class IrregularFlume(Case):
     gauge_every = 0.05
     t_end = WARM_UP + PEAK_PERIODS * TP
     base_assumptions = {"depth_m": DEPTH, "flume_length_m": LENGTH, "zone_m": ZONE,
-                   "spectrum": "JONSWAP", "hs_m": HS, "tp_s": TP, "gamma": GAMMA,
-                   "components": N_COMPONENTS, "band_hz": BAND, "gauge_array_m": ARRAY,
-                   "window": f"{WARM_UP} s to the end (one repeat period of the signal)",
-                   "absorption": "Eq. 26, exact gain at the peak frequency"}
+                        "spectrum": "JONSWAP", "hs_m": HS, "tp_s": TP, "gamma": GAMMA,
+                        "components": N_COMPONENTS, "band_hz": BAND, "gauge_array_m": ARRAY,
+                        "window": f"{WARM_UP} s to the end (one repeat period of the signal)",
+                        "absorption": "Eq. 26, exact gain at the peak frequency"}
 
     def __init__(self, calibrate_from=None):
         self.calibrate_from = calibrate_from
