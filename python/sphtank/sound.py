@@ -8,8 +8,9 @@ compression 1/coefsound^2 is 1% there):
 - a paddle's wave that breaks (steeper than half the Miche limit, or meeting
   a sloping face or a submerged crest): its breaking crest, 1.8 times the
   celerity at the peak period (a plunging jet runs faster than the crest:
-  1.65 celerities measured in the overtopping_irregular case); otherwise the orbital speed at the crest of its standing wave
-  against a wall, omega H coth(kd);
+  1.65 celerities measured in the overtopping_irregular case); otherwise
+  the orbital speed at the crest of its standing wave against a wall,
+  omega H coth(kd);
 - a paddle that does not absorb in a tank closed by a wall with no damping
   zone or beach: nothing takes the energy out, the standing wave grows until it
   collapses, and its jets and splashes reach 3 celerities (measured: 2.0 c
