@@ -17,7 +17,7 @@ from sphtank.sim import FLUID
 DEPTH = 0.5   # assumed
 WAVE = regular(0.16, 2.0)
 LENGTH = 6.3
-HEIGHT = 1.0
+HEIGHT = 1.3  # the overtopping jet climbs the end wall: 1.0 m let a splash over it
 GAUGES = (2.02, 3.81)
 # assumed dike: toe at 4.0 m, seaward slope 1:2 to a crest 0.2 m above the
 # still water level, 0.3 m crest, landward slope 1:1 towards the end wall

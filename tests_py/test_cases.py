@@ -199,9 +199,9 @@ def seawall(tmp_path_factory):
 
 def test_seawall_runs_with_sps(seawall):
     out, res = seawall
-    # the overtopping jet falls into the lee at up to ~4.5 m/s: Mach 0.100 at
-    # dx 0.05 m, 0.085 at 0.025 m (coefsound 20): density errors ~Ma^2 = 1%
-    # accepted for this case
+    # the overtopping jet falls into the lee at up to ~4.5 m/s: Mach 0.067 at
+    # dx 0.05 m, 0.085 at 0.025 m (coefsound 20); a bound of 0.15 keeps
+    # density errors ~Ma^2 near 2%
     info = common_files(out, max_mach=0.15)
     assert info["config"]["sps"] == 1
     m = info["metrics"]
