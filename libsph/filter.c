@@ -29,7 +29,7 @@
 void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
 {
     const long n = (long)s->n_active;
-    const double h = s->h, inv_h = 1.0 / h;
+    const double h = s->h, inv_h = 1.0 / h, inv_h2 = inv_h * inv_h;
     const int kernel = s->cfg.kernel;
     const double w0 = sph_kernel_w(kernel, 0.0, h);
     double *out = s->vsig; /* recomputed by the next force pass */
@@ -53,7 +53,7 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
         for (k = 0; k < cnt; ++k) {
             const int32_t b = nbr[k];
             const double dx = (s->x[a] - s->x[b]) * inv_h, dz = (s->z[a] - s->z[b]) * inv_h;
-            const double wab = sph_kernel_w(kernel, h * sqrt(dx * dx + dz * dz), h);
+            const double wab = sph_kernel_shape(kernel, sqrt(dx * dx + dz * dz)) * inv_h2;
             const double vw = s->vol[b] * wab, mw = s->mass[b] * wab;
             a00 += vw;
             a01 += vw * dx;

@@ -89,6 +89,25 @@ void sph_sim_update_pressure(sph_sim *s)
     }
 }
 
+/* The density of the equation of state at pressure p by Newton's method on
+ * y^7 = 1 + p / B from a nearby density (a wall particle's last one): two or
+ * three steps where pow cost a tenth of the walls' time. */
+static double density_near(double p, double guess, double rho0, double b)
+{
+    const double s = 1.0 + p / b;
+    double y = guess / rho0;
+    int it;
+    if (s > 0.0 && y > 0.5 && y < 2.0)
+        for (it = 0; it < 8; ++it) {
+            const double y3 = y * y * y, y6 = y3 * y3;
+            const double dy = (y6 * y - s) / (7.0 * y6);
+            y -= dy;
+            if (fabs(dy) < 1e-14 * y)
+                return rho0 * y;
+        }
+    return sph_eos_density(p, rho0, b);
+}
+
 /* Extrapolated walls (Adami et al. 2012): each boundary particle takes the
  * kernel average of the fluid pressure around it plus the hydrostatic and
  * wall-acceleration term, p_w = [sum p_f W + (g - a_w) . sum rho_f r_wf W] /
@@ -106,6 +125,7 @@ static void extrapolate_walls(sph_sim *s)
         size_t cnt, k;
         const int32_t *nbr;
         double sw = 0.0, spw = 0.0, srx = 0.0, srz = 0.0, gx = 0.0, gz = -g, p, r;
+        float *pk = s->pk + SPH_PK * a;
         if (s->kind[a] == SPH_FLUID)
             continue;
         nbr = sph_neighbors_list(s->nb, (size_t)a, &cnt); /* fluid only */
@@ -130,20 +150,26 @@ static void extrapolate_walls(sph_sim *s)
             p = 0.0;
         if (p < -0.9 * b_eos)
             p = -0.9 * b_eos; /* the equation of state has no density below -B */
-        r = sph_eos_density(p, rho0, b_eos);
+        r = density_near(p, s->rho[a], rho0, b_eos);
         s->rho[a] = r;
         s->p[a] = p;
         s->pr2[a] = p / (r * r);
         s->vol[a] = s->mass[a] / r;
+        pk[4] = (float)r;
+        pk[6] = (float)s->pr2[a];
+        pk[7] = (float)s->vol[a];
     }
 }
 
-/* The single-precision neighbour data of the pair loop. Positions are taken
- * relative to the domain centre, which halves their largest magnitude and so
- * their rounding. */
-static void pack(sph_sim *s)
+/* The pressures of the equation of state and, in the same sweep, the
+ * single-precision neighbour data of the pair loop (extrapolated walls
+ * overwrite their particles' pressure and density afterwards). Positions are
+ * taken relative to the domain centre, which halves their largest magnitude
+ * and so their rounding. */
+static void pressure_and_pack(sph_sim *s)
 {
     const double xc = 0.5 * (s->cfg.xmin + s->cfg.xmax), zc = 0.5 * (s->cfg.zmin + s->cfg.zmax);
+    const double rho0 = s->cfg.rho0, b = s->b;
     const int sps = s->cfg.sps, ddt = s->cfg.delta > 0.0;
     float *restrict pk = s->pk, *restrict pq = s->pq;
     long i;
@@ -152,11 +178,15 @@ static void pack(sph_sim *s)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         float *p = pk + SPH_PK * i;
+        const double r = s->rho[i], pr = sph_eos_pressure(r, rho0, b);
+        s->p[i] = pr;
+        s->pr2[i] = pr / (r * r);
+        s->vol[i] = s->mass[i] / r;
         p[0] = (float)(s->x[i] - xc);
         p[1] = (float)(s->z[i] - zc);
         p[2] = (float)s->u[i];
         p[3] = (float)s->w[i];
-        p[4] = (float)s->rho[i];
+        p[4] = (float)r;
         p[5] = (float)s->mass[i];
         p[6] = (float)s->pr2[i];
         p[7] = (float)s->vol[i];
@@ -178,9 +208,9 @@ void sph_forces_pass(sph_sim *s)
                     2 * (c->xsph != 0) + (c->delta > 0.0);
     double pairs = 0.0, ntrue = 0.0;
     size_t i, nf = 0;
+    pressure_and_pack(s);
     if (c->boundary == SPH_BOUNDARY_EXTRAPOLATED)
         extrapolate_walls(s);
-    pack(s);
     pass_table()[idx](s, &pairs, &ntrue);
     if (c->sps) {
         /* the stresses just computed are used by the next pass */
@@ -228,7 +258,6 @@ sph_status sph_forces_compute(sph_sim *s)
     st = sph_sim_refresh(s);
     if (st)
         return st;
-    sph_sim_update_pressure(s);
     sph_forces_pass(s);
     return SPH_OK;
 }

@@ -5,8 +5,9 @@
  * 128-bit loads and eight rows are transposed into one vector per field, so a
  * neighbour costs two loads instead of a gather per field. The last partial
  * block is padded with a itself, whose terms all vanish (r = 0, u_ab = 0)
- * except the neighbour count, which is masked. Lanes are summed in a fixed
- * order at the end, so the result depends on the list alone. */
+ * except the neighbour count, which is corrected at the end. Lanes are
+ * summed in a fixed order at the end, so the result depends on the list
+ * alone. */
 {
     const __m256 vxa = _mm256_set1_ps(xa), vza = _mm256_set1_ps(za);
     const __m256 vua = _mm256_set1_ps(ua), vwa = _mm256_set1_ps(wa);
@@ -14,9 +15,11 @@
     const __m256 vinvh = _mm256_set1_ps(inv_h), vh = _mm256_set1_ps(h);
     const __m256 veta2 = _mm256_set1_ps(eta2), vfk = _mm256_set1_ps(fk);
     const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    const __m256 vtiny = _mm256_set1_ps(1e-30f), three_half = _mm256_set1_ps(1.5f);
+    const __m256 vtwo = _mm256_set1_ps(2.0f);
     const __m256 half = _mm256_set1_ps(0.5f), absmask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
-    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    __m256 sax = zero, saz = zero, sdrho = zero, svs = zero, snt = zero;
+    __m256 sax = zero, saz = zero, sdrho = zero, svs = zero;
+    __m256i snt = _mm256_setzero_si256();
     const __m256 vvisc = _mm256_set1_ps(visc);
 #if PASS_SPS
     const __m256 vsxa = _mm256_set1_ps(sxa), vsxza = _mm256_set1_ps(sxza), vsza = _mm256_set1_ps(sza);
@@ -31,12 +34,10 @@
     __m256 sdiff = zero;
 #endif
     size_t k0;
-    (void)half;
     for (k0 = 0; k0 < cnt; k0 += 8) {
         int32_t pad[8];
         const int32_t *idx = nbr + k0;
         const int m = cnt - k0 < 8 ? (int)(cnt - k0) : 8;
-        const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(m), lane));
         __m256 X, Z, U, W, R, M, P, V;
         (void)V;
         if (m < 8) {
@@ -68,28 +69,37 @@
             {
                 const __m256 dx = _mm256_sub_ps(vxa, X), dz = _mm256_sub_ps(vza, Z);
                 const __m256 r2s = _mm256_fmadd_ps(dx, dx, _mm256_mul_ps(dz, dz));
-                const __m256 q = _mm256_mul_ps(_mm256_sqrt_ps(r2s), vinvh);
+                /* q = r2 rsqrt(r2) / h with one Newton step (within 2 ulp of
+                 * the exact root; vsqrtps held up the whole loop); the floor
+                 * keeps a padded lane (r2 = 0) finite */
+                const __m256 r2c = _mm256_max_ps(r2s, vtiny);
+                const __m256 y0 = _mm256_rsqrt_ps(r2c);
+                const __m256 ry = _mm256_mul_ps(r2c, y0);
+                const __m256 q = _mm256_mul_ps(_mm256_mul_ps(ry, vinvh),
+                                               _mm256_fnmadd_ps(half, _mm256_mul_ps(ry, y0), three_half));
 #if PASS_CUBIC
                 const __m256 two = _mm256_set1_ps(2.0f);
                 const __m256 t2k = _mm256_max_ps(_mm256_sub_ps(two, q), zero);
                 const __m256 fin = _mm256_mul_ps(vfk, _mm256_fmadd_ps(_mm256_set1_ps(2.25f), q, _mm256_set1_ps(-3.0f)));
                 const __m256 fout = _mm256_div_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(-0.75f), vfk), _mm256_mul_ps(t2k, t2k)), q);
                 const __m256 f = _mm256_blendv_ps(fout, fin, _mm256_cmp_ps(q, one, _CMP_LT_OQ));
-                const __m256 on = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(q, two, _CMP_LT_OQ), valid), one);
+                const __m256 on = _mm256_cmp_ps(q, two, _CMP_LT_OQ);
 #else
                 const __m256 t0k = _mm256_fnmadd_ps(half, q, one);
                 const __m256 t = _mm256_max_ps(t0k, zero);
                 const __m256 f = _mm256_mul_ps(vfk, _mm256_mul_ps(_mm256_mul_ps(t, t), t));
-                const __m256 on = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(t0k, zero, _CMP_GT_OQ), valid), one);
+                const __m256 on = _mm256_cmp_ps(t0k, zero, _CMP_GT_OQ);
 #endif
                 const __m256 fx = _mm256_mul_ps(f, dx), fz = _mm256_mul_ps(f, dz);
                 const __m256 dux = _mm256_sub_ps(vua, U), duz = _mm256_sub_ps(vwa, W);
                 const __m256 udr = _mm256_fmadd_ps(dux, dx, _mm256_mul_ps(duz, dz));
                 const __m256 rs = _mm256_add_ps(vra, R);
-                const __m256 inv = _mm256_div_ps(one, _mm256_mul_ps(rs, _mm256_add_ps(r2s, veta2)));
+                const __m256 den = _mm256_mul_ps(rs, _mm256_add_ps(r2s, veta2));
+                const __m256 x0 = _mm256_rcp_ps(den); /* and one Newton step, as for q */
+                const __m256 inv = _mm256_mul_ps(x0, _mm256_fnmadd_ps(den, x0, vtwo));
                 const __m256 pt = _mm256_mul_ps(M, _mm256_add_ps(vpa, P));
                 const __m256 mu = _mm256_mul_ps(_mm256_mul_ps(vh, udr), _mm256_mul_ps(rs, inv));
-                const __m256 amu = _mm256_mul_ps(_mm256_and_ps(mu, absmask), on);
+                const __m256 amu = _mm256_and_ps(_mm256_and_ps(mu, absmask), on);
                 sax = _mm256_fnmadd_ps(pt, fx, sax);
                 saz = _mm256_fnmadd_ps(pt, fz, saz);
                 sdrho = _mm256_fmadd_ps(M, _mm256_fmadd_ps(dux, fx, _mm256_mul_ps(duz, fz)), sdrho);
@@ -110,7 +120,7 @@
                 }
 #endif
                 svs = _mm256_max_ps(svs, amu);
-                snt = _mm256_add_ps(snt, on);
+                snt = _mm256_sub_epi32(snt, _mm256_castps_si256(on)); /* on is -1 in a lane */
 #if PASS_SPS || PASS_DDT
                 {
                     __m256 TXX, TXZ, TZZ, FL;
@@ -169,7 +179,8 @@
     ax = sph_hsum8(sax);
     az = sph_hsum8(saz);
     drho = sph_hsum8(sdrho);
-    nt = sph_hsum8(snt);
+    /* the padded lanes (r = 0) were counted */
+    nt = sph_hsum8(_mm256_cvtepi32_ps(snt)) - (float)((8 - cnt % 8) % 8);
     vs = sph_hmax8(svs);
 #if PASS_SPS
     gxx = sph_hsum8(sgxx);

@@ -45,6 +45,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     double *restrict ntxx = s->ntxx, *restrict ntxz = s->ntxz, *restrict ntzz = s->ntzz;
     const double smag = (s->cfg.cs * s->cfg.dx) * (s->cfg.cs * s->cfg.dx);
     const double blin = s->cfg.ci * s->cfg.dx * s->cfg.dx;
+    const double *restrict rho = s->rho;
 #endif
 #if PASS_XSPH
     double *restrict ux = s->ux, *restrict wx = s->wx;
@@ -209,18 +210,10 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
             vsig[a] = vs;
             ntrue += nt;
 #if PASS_SPS
-            {
-                /* Eq. 10 with S from the SPH velocity gradient; stored as
-                 * tau / rho^2 for the next pass */
-                const double sxx = gxx, szz = gzz, sxz = 0.5 * ((double)gxz + gzx);
-                const double s2 = 2.0 * (sxx * sxx + szz * szz + 2.0 * sxz * sxz);
-                const double nut = smag * sqrt(s2);
-                const double iso = (2.0 / 3.0) * (nut * (sxx + szz) + blin * s2);
-                const double ir = 1.0 / s->rho[a];
-                ntxx[a] = (2.0 * nut * sxx - iso) * ir;
-                ntxz[a] = (2.0 * nut * sxz) * ir;
-                ntzz[a] = (2.0 * nut * szz - iso) * ir;
-            }
+            /* the strain rate, turned into the stress after the loop */
+            ntxx[a] = gxx;
+            ntxz[a] = 0.5 * ((double)gxz + gzx);
+            ntzz[a] = gzz;
 #endif
 #if PASS_XSPH
             ux[a] = eps * cx;
@@ -228,6 +221,24 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 #endif
         }
     }
+#if PASS_SPS
+    /* Eq. 10 with S from the SPH velocity gradient, stored as tau / rho^2
+     * for the next pass; a loop of its own, which vectorises the square
+     * roots and divisions that stalled the pair loop */
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static)
+#endif
+    for (a = 0; a < n; ++a) {
+        const double sxx = ntxx[a], sxz = ntxz[a], szz = ntzz[a];
+        const double s2 = 2.0 * (sxx * sxx + szz * szz + 2.0 * sxz * sxz);
+        const double nut = smag * sqrt(s2);
+        const double iso = (2.0 / 3.0) * (nut * (sxx + szz) + blin * s2);
+        const double ir = 1.0 / rho[a];
+        ntxx[a] = (2.0 * nut * sxx - iso) * ir;
+        ntxz[a] = (2.0 * nut * sxz) * ir;
+        ntzz[a] = (2.0 * nut * szz - iso) * ir;
+    }
+#endif
     *pairs_out = pairs;
     *true_out = ntrue;
 }

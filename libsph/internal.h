@@ -184,7 +184,8 @@ void sph_sim_set_list_skin(sph_sim *sim, double skin);
 /* Pressure and the per-particle terms of the force pass, from rho. */
 void sph_sim_update_pressure(sph_sim *sim);
 
-/* One evaluation of the rates at the current state (forces.c). */
+/* One evaluation of the rates at the current state, the pressures of the
+ * equation of state included (forces.c). */
 void sph_forces_pass(sph_sim *sim);
 
 /* Stability limit of the time step from the last force pass (forces.c). */
@@ -217,6 +218,7 @@ static inline int sph_solids_near(const sph_solid *sol, size_t n, double x, doub
     return 0;
 }
 void sph_solids_free(sph_sim *sim);
+
 
 /* Sums of V_b W and of V_b W times p, u, w, z over the fluid within 2h of
  * (x, z) (the last five only with want_fields), from the cell list of the

@@ -123,6 +123,18 @@ static int particle_bad(const sph_sim *s, size_t i)
     return 0;
 }
 
+/* particle_bad's test without branches, so that the sweep over every
+ * particle vectorises: a comparison with NaN is false (the domain bounds
+ * catch a non-finite position), and v - v is NaN for an infinite v. */
+static int particle_suspect(const sph_sim *s, size_t i)
+{
+    const sph_config *c = &s->cfg;
+    const double x = s->x[i], z = s->z[i], u = s->u[i], w = s->w[i], r = s->rho[i];
+    const int ok = (x >= c->xmin) & (x <= c->xmax) & (z >= c->zmin) & (z <= c->zmax) &
+                   (u - u == 0.0) & (w - w == 0.0) & (r > 0.0) & (r - r == 0.0);
+    return !ok & (s->kind[i] != SPH_EXCLUDED);
+}
+
 /* Marks particles that left the domain or are not finite as excluded and
  * re-sorts if any were found. when names the point of the step. All n
  * particles are checked: new ones are not sorted into the active range yet. */
@@ -133,7 +145,7 @@ static sph_status exclude_bad(sph_sim *s, const char *when)
 #pragma omp parallel for schedule(static) reduction(+ : nbad)
 #endif
     for (i = 0; i < (long)s->n; ++i)
-        nbad += particle_bad(s, (size_t)i) != 0;
+        nbad += particle_suspect(s, (size_t)i);
     if (nbad == 0)
         return SPH_OK;
     for (i = 0; i < (long)s->n; ++i) {
@@ -332,7 +344,6 @@ static sph_status begin_step(sph_sim *s, double *dt)
 
     t0 = sph_wtime();
     sync_body_velocities(s);
-    sph_sim_update_pressure(s);
     sph_forces_pass(s);
     s->t_forces += sph_wtime() - t0;
     limit = sph_forces_dt_limit(s);
@@ -385,7 +396,6 @@ sph_status sph_sim_step(sph_sim *s)
 
     /* corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt F(phi^(n+1/2)) */
     t0 = sph_wtime();
-    sph_sim_update_pressure(s);
     sph_forces_pass(s);
     s->pairs_per_step += pairs;
     s->t_forces += sph_wtime() - t0;
