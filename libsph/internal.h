@@ -28,6 +28,9 @@ typedef struct sph_solid {
     double *x, *z;                /* vertices; z points into the same allocation */
     double xlo, xhi, zlo, zhi;    /* bounding box */
     double orient;                /* +1 counter-clockwise, -1 clockwise */
+    int32_t body;                 /* the body it moves with, or -1 */
+    double *xr, *zr;              /* a body's outline at zero displacement */
+    double cx, cz, vx, vz, omega; /* the body's centre and velocity at the stage */
 } sph_solid;
 
 /* Every failure goes through here (one breakpoint catches them all): formats
@@ -219,6 +222,9 @@ static inline int sph_solids_near(const sph_solid *sol, size_t n, double x, doub
 }
 void sph_solids_free(sph_sim *sim);
 
+/* Moves the outlines of body solids to the bodies' positions at time t
+ * (before a stage's fluid update tests particles against them). */
+void sph_solids_follow(sph_sim *sim, double t);
 
 /* Sums of V_b W and of V_b W times p, u, w, z over the fluid within 2h of
  * (x, z) (the last five only with want_fields), from the cell list of the

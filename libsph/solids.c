@@ -1,19 +1,29 @@
-/* Solids that the fluid may not enter (solids.h). */
+/* Solids that the fluid may not enter, fixed or moving with a body (solids.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
 
-sph_status sph_sim_add_solid(sph_sim *s, size_t n, const double *x, const double *z,
-                             int32_t *handle)
+static void bounding_box(sph_solid *sol)
+{
+    size_t k;
+    sol->xlo = sol->xhi = sol->x[0];
+    sol->zlo = sol->zhi = sol->z[0];
+    for (k = 1; k < sol->n; ++k) {
+        sol->xlo = fmin(sol->xlo, sol->x[k]);
+        sol->xhi = fmax(sol->xhi, sol->x[k]);
+        sol->zlo = fmin(sol->zlo, sol->z[k]);
+        sol->zhi = fmax(sol->zhi, sol->z[k]);
+    }
+}
+
+static sph_status add_solid(sph_sim *s, int32_t body, size_t n, const double *x,
+                            const double *z, int32_t *handle)
 {
     sph_solid *grown, *sol;
     double area = 0.0;
     size_t k;
-    if (!s || !x || !z)
-        return sph_fail(s, SPH_EINVAL, "sph_sim_add_solid: sim, x, z must not be NULL");
-    sph_clear_error(s);
     if (n < 3)
         return sph_fail(s, SPH_EINVAL, "a solid needs at least 3 vertices, got %zu", n);
     for (k = 0; k < n; ++k)
@@ -31,7 +41,9 @@ sph_status sph_sim_add_solid(sph_sim *s, size_t n, const double *x, const double
         return sph_fail(s, SPH_ENOMEM, "out of memory for a solid");
     s->solids = grown;
     sol = &s->solids[s->nsolids];
-    sol->x = sph_alloc(2 * n, sizeof *sol->x);
+    memset(sol, 0, sizeof *sol);
+    /* a body's solid keeps its outline at zero displacement behind the moved one */
+    sol->x = sph_alloc((body >= 0 ? 4 : 2) * n, sizeof *sol->x);
     if (!sol->x)
         return sph_fail(s, SPH_ENOMEM, "out of memory for a solid of %zu vertices", n);
     sol->z = sol->x + n;
@@ -39,18 +51,65 @@ sph_status sph_sim_add_solid(sph_sim *s, size_t n, const double *x, const double
     memcpy(sol->z, z, n * sizeof *z);
     sol->n = n;
     sol->orient = area > 0.0 ? 1.0 : -1.0;
-    sol->xlo = sol->xhi = x[0];
-    sol->zlo = sol->zhi = z[0];
-    for (k = 1; k < n; ++k) {
-        sol->xlo = fmin(sol->xlo, x[k]);
-        sol->xhi = fmax(sol->xhi, x[k]);
-        sol->zlo = fmin(sol->zlo, z[k]);
-        sol->zhi = fmax(sol->zhi, z[k]);
+    sol->body = body;
+    if (body >= 0) {
+        sol->xr = sol->x + 2 * n;
+        sol->zr = sol->x + 3 * n;
+        memcpy(sol->xr, x, n * sizeof *x);
+        memcpy(sol->zr, z, n * sizeof *z);
     }
+    bounding_box(sol);
     if (handle)
         *handle = (int32_t)s->nsolids;
     s->nsolids++;
+    if (body >= 0)
+        sph_solids_follow(s, s->t);
     return SPH_OK;
+}
+
+sph_status sph_sim_add_solid(sph_sim *s, size_t n, const double *x, const double *z,
+                             int32_t *handle)
+{
+    if (!s || !x || !z)
+        return sph_fail(s, SPH_EINVAL, "sph_sim_add_solid: sim, x, z must not be NULL");
+    sph_clear_error(s);
+    return add_solid(s, -1, n, x, z, handle);
+}
+
+sph_status sph_sim_add_body_solid(sph_sim *s, int32_t body, size_t n, const double *x,
+                                  const double *z, int32_t *handle)
+{
+    if (!s || !x || !z)
+        return sph_fail(s, SPH_EINVAL, "sph_sim_add_body_solid: sim, x, z must not be NULL");
+    sph_clear_error(s);
+    if (body < 0 || (size_t)body >= s->nbodies)
+        return sph_fail(s, SPH_EINVAL, "solid's body %d does not exist (%zu bodies)",
+                        (int)body, s->nbodies);
+    return add_solid(s, body, n, x, z, handle);
+}
+
+void sph_solids_follow(sph_sim *s, double t)
+{
+    size_t k, v;
+    for (k = 0; k < s->nsolids; ++k) {
+        sph_solid *sol = &s->solids[k];
+        const sph_body *b;
+        double dx, dz, ang, cs, sn;
+        if (sol->body < 0)
+            continue;
+        b = &s->bodies[sol->body];
+        sph_body_at(b, s->t, t, &dx, &dz, &ang, &sol->vx, &sol->vz, &sol->omega);
+        cs = cos(ang);
+        sn = sin(ang);
+        sol->cx = b->xc0 + dx;
+        sol->cz = b->zc0 + dz;
+        for (v = 0; v < sol->n; ++v) {
+            const double rx = sol->xr[v] - b->xc0, rz = sol->zr[v] - b->zc0;
+            sol->x[v] = sol->cx + cs * rx - sn * rz;
+            sol->z[v] = sol->cz + sn * rx + cs * rz;
+        }
+        bounding_box(sol);
+    }
 }
 
 size_t sph_sim_solid_count(const sph_sim *s) { return s ? s->nsolids : 0; }
@@ -136,7 +195,10 @@ static int put_back(const sph_solid *sol, double layer, double ax, double az, do
     out = past + layer + fmin(past, layer);
     *x += out * nx;
     *z += out * nz;
-    vn = *u * nx + *w * nz;
+    /* the velocity into the wall relative to the wall's own (a body's
+     * rigid motion at the particle; zero for a fixed solid) */
+    vn = (*u - (sol->vx - sol->omega * (*z - sol->cz))) * nx +
+         (*w - (sol->vz + sol->omega * (*x - sol->cx))) * nz;
     if (vn < 0.0) {
         *u -= vn * nx;
         *w -= vn * nz;

@@ -218,9 +218,10 @@ static void save_state(sph_sim *s)
 }
 
 /* Fluid update phi = phi0 + dt F; positions with velocity u0 + dtu F_u
- * (plus the XSPH correction). A particle that this moves into a solid is
- * put back (solids.h); with count, it is added to wall_returns. */
-static void stage_fluid(sph_sim *s, double dt, double dtu, int count)
+ * (plus the XSPH correction). A particle that this moves into a solid (a
+ * body's where it is at the stage time t) is put back (solids.h); with
+ * count, it is added to wall_returns. */
+static void stage_fluid(sph_sim *s, double dt, double dtu, double t, int count)
 {
     /* local restrict pointers: through s, every store could alias the
      * handle, and the loop would reload each array pointer per particle */
@@ -235,6 +236,7 @@ static void stage_fluid(sph_sim *s, double dt, double dtu, int count)
     const sph_solid *sol = s->solids;
     const size_t nsol = s->nsolids;
     long i, returns = 0;
+    sph_solids_follow(s, t);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) reduction(+ : returns)
 #endif
@@ -387,7 +389,7 @@ sph_status sph_sim_step(sph_sim *s)
     /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
     t0 = sph_wtime();
     save_state(s);
-    stage_fluid(s, 0.5 * dt, 0.0, 0);
+    stage_fluid(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 0);
     stage_solids(s, 0.5 * dt, s->t + 0.5 * dt, s->drhodt);
     s->t_integrate += sph_wtime() - t0;
     st = exclude_bad(s, "after the predictor");
@@ -400,7 +402,7 @@ sph_status sph_sim_step(sph_sim *s)
     s->pairs_per_step += pairs;
     s->t_forces += sph_wtime() - t0;
     t0 = sph_wtime();
-    stage_fluid(s, dt, 0.5 * dt, 1);
+    stage_fluid(s, dt, 0.5 * dt, s->t + dt, 1);
     stage_solids(s, dt, s->t + dt, s->drhodt);
     finish_bodies(s, s->t + dt);
     s->t_integrate += sph_wtime() - t0;

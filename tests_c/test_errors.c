@@ -376,6 +376,7 @@ Test(errors, null_arguments_are_refused)
     cr_assert_eq(sph_measure_force(NULL, 0, 0.0, 0.0, &v, &v, &v), SPH_EINVAL);
     cr_assert_eq(sph_measure_wall_pressure(NULL, 0.0, 0.0, &v), SPH_EINVAL);
     cr_assert_eq(sph_sim_add_solid(NULL, 1, &x, &z, NULL), SPH_EINVAL);
+    cr_assert_eq(sph_sim_add_body_solid(NULL, 0, 1, &x, &z, NULL), SPH_EINVAL);
     cr_assert_eq(sph_sim_solid_count(NULL), 0);
     sph_io_free(NULL);
     sph_sim_free(NULL);

@@ -114,6 +114,79 @@ Test(solids, without_an_outline_the_same_particle_goes_through)
     sph_sim_free(sim);
 }
 
+/* A paddle (body 0, its face at x = 0 moving at 1 m/s into the water) and
+ * one fluid particle 4 mm in front of it thrown at it at 40 m/s; with
+ * outline, the paddle's outline at zero displacement. */
+static sph_sim *thrown_at_the_paddle(int outline)
+{
+    sph_config cfg = sph_config_default();
+    test_buf b = {0};
+    sph_sim *sim = NULL;
+    const double dx = 0.02, top = 0.4;
+    const int nl = sph_config_wall_layers(&cfg);
+    const double px[4] = {-nl * dx, 0.0, 0.0, -nl * dx}, pz[4] = {0.0, 0.0, top, top};
+    const double x = 0.004, z = 0.2, u = -40.0, w = 0.0;
+    const int32_t kind = SPH_FLUID;
+    int32_t id = -1;
+    cfg.dx = dx;
+    cfg.depth = 0.2;
+    cfg.sps = 0;
+    cfg.xmin = -1.0;
+    cfg.xmax = 1.5;
+    cfg.zmin = -1.0;
+    cfg.zmax = 1.0;
+    buf_wall(&b, 0.0, 0.0, 0.0, top, 1.0, 0.0, dx, nl, SPH_MOVING, 0);
+    cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_body(sim, 0.0, 0.0, &id) == SPH_OK && id == 0, "%s",
+              sph_sim_last_error(sim));
+    cr_assert(sph_sim_add_particles(sim, b.n, b.x, b.z, NULL, NULL, NULL, NULL, b.kind,
+                                    b.body) == SPH_OK, "%s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_add_particles(sim, 1, &x, &z, &u, &w, NULL, NULL, &kind, NULL) ==
+              SPH_OK, "%s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_set_body_velocity(sim, 0, 1.0, 0.0, 0.0) == SPH_OK);
+    if (outline)
+        cr_assert(sph_sim_add_body_solid(sim, 0, 4, px, pz, NULL) == SPH_OK, "%s",
+                  sph_sim_last_error(sim));
+    buf_free(&b);
+    return sim;
+}
+
+Test(solids, a_particle_thrown_at_a_moving_paddle_stays_in_front_of_it)
+{
+    sph_sim *sim = thrown_at_the_paddle(1);
+    sph_body_state bs;
+    sph_stats st;
+    double x, z, u, w;
+    int k;
+    for (k = 0; k < 20; ++k) {
+        cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
+        fluid_particle(sim, &x, &z, &u, &w);
+        sph_sim_body_state(sim, 0, &bs);
+        /* never past the paddle's first layer, wherever the paddle is now */
+        cr_assert(x >= bs.dx - 0.01, "step %d: x = %g behind the face at %g", k, x, bs.dx);
+    }
+    sph_sim_stats(sim, &st);
+    cr_assert(st.wall_returns >= 1, "returns %ld", st.wall_returns);
+    /* the velocity into the paddle, relative to the paddle, is gone: the
+     * particle moves off at least as fast as the face */
+    cr_assert(u >= 1.0 - 1e-9, "u = %g", u);
+    sph_sim_free(sim);
+}
+
+Test(solids, without_its_outline_the_paddle_lets_the_particle_through)
+{
+    sph_sim *sim = thrown_at_the_paddle(0);
+    sph_body_state bs;
+    double x, z, u, w;
+    int k;
+    for (k = 0; k < 20; ++k)
+        cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
+    fluid_particle(sim, &x, &z, &u, &w);
+    sph_sim_body_state(sim, 0, &bs);
+    cr_assert(x < bs.dx - 0.01, "x = %g, face at %g", x, bs.dx);
+    sph_sim_free(sim);
+}
+
 Test(solids, a_particle_crossing_a_corner_ends_outside_both_solids)
 {
     /* a step (a box on the bed) hit from above near its edge, moving down
@@ -178,6 +251,9 @@ Test(solids, bad_outlines_are_refused)
     cr_assert(strstr(sph_sim_last_error(sim), "zero area"), "%s", sph_sim_last_error(sim));
     cr_assert(sph_sim_add_solid(sim, 3, xn, zn, NULL) == SPH_EINVAL);
     cr_assert(strstr(sph_sim_last_error(sim), "vertex 1"), "%s", sph_sim_last_error(sim));
+    cr_assert(sph_sim_add_body_solid(sim, 0, 3, x, z, NULL) == SPH_EINVAL);
+    cr_assert(strstr(sph_sim_last_error(sim), "body 0 does not exist"), "%s",
+              sph_sim_last_error(sim));
     cr_assert(sph_sim_solid_count(sim) == 0, "nothing was added");
     sph_sim_free(sim);
 }

@@ -17,10 +17,17 @@
 #include "sph/sim.h"
 
 /* A fixed solid given by the n >= 3 vertices (x[k], z[k]) of its outline, a
- * simple polygon in either orientation; the arrays are copied. Moving bodies
- * (paddles) are not solids. *handle (may be NULL) numbers it from 0. */
+ * simple polygon in either orientation; the arrays are copied. *handle (may
+ * be NULL) numbers it from 0, with the body solids below. */
 sph_status sph_sim_add_solid(sph_sim *sim, size_t n, const double *x, const double *z,
                              int32_t *handle);
+
+/* A solid that moves with body (a paddle), its outline given where it is at
+ * zero displacement. A particle pushed into it is put back in front of the
+ * body's surface at the body's position at the end of each stage, and
+ * loses its velocity into the body relative to the body's own. */
+sph_status sph_sim_add_body_solid(sph_sim *sim, int32_t body, size_t n, const double *x,
+                                  const double *z, int32_t *handle);
 
 size_t sph_sim_solid_count(const sph_sim *sim);
 

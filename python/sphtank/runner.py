@@ -291,8 +291,7 @@ class Runner:
                 sim.set_body_motion(p.body, law[0], law[1], law[2], 0.0, p.ramp)
         for zn in b.zones:
             sim.add_damping_zone(zn["x_start"], zn["x_end"], zn["alpha"], zn["tau"])
-        for poly in b.outlines:
-            sim.add_solid(poly)
+        _add_solids(sim, b)
         sim.sort()  # so that samplers see the active particles at t = 0
         for m in b.measures:
             m.attach(sim, b, None)
@@ -419,8 +418,7 @@ class Runner:
             self.sim, meta = resume
             _check_same_scene(meta, self.built, self.sim)
             self._check_folder_is_the_runs()
-            for poly in b.outlines:  # a checkpoint holds particles, not geometry
-                self.sim.add_solid(poly)
+            _add_solids(self.sim, b)  # a checkpoint holds particles, not geometry
             st = meta["runner"]
             for m, ms in zip(b.measures, st.get("measures", [])):
                 m.attach(self.sim, b, ms)
@@ -628,6 +626,14 @@ class Runner:
         # a case adds its metrics to it; a run from the API has it as well
         output.write_json(os.path.join(self.out_dir, SUMMARY), info)
         return RunResult(self.out_dir, header, self.rows, info, sim)
+
+
+def _add_solids(sim, built):
+    """The outlines the fluid may not enter: the fixed ones, then the paddles'."""
+    for poly in built.outlines:
+        sim.add_solid(poly)
+    for body, poly in built.body_outlines:
+        sim.add_solid(poly, body=body)
 
 
 def _earlier_segments(st, sim):

@@ -34,7 +34,7 @@ _C = default_config()  # libsph's defaults, the one source of them
 #: docs/numerics.md section 7), a CFL 0.15 time step (pass dt=5e-5 for the
 #: paper's fixed step) and extrapolated walls (boundary="dynamic" is the
 #: paper's dynamic boundary particles). Two are the scene's own: with
-#: no_penetration the tank and the solids are also given to libsph as
+#: no_penetration the tank, the solids and the paddles are also given to libsph as
 #: outlines, and a particle pushed into one is put back (solids.h); coefsound
 #: "auto" follows from the fastest flow the scene is expected to make
 #: (sound.py), a number fixes it.
@@ -756,9 +756,16 @@ class Scene:
         if dup:
             raise ValueError(f"two gauges or measures share the column name "
                              f"{dup[0]!r}: give one a name=")
-        outlines = self._outlines(tank) if self.options["no_penetration"] else []
+        guard = self.options["no_penetration"]
+        outlines = self._outlines(tank) if guard else []
+        # each paddle's outline covers its particle layers and moves with it
+        body_outlines = [(p.body, np.array([(p.x - self.wall_layers * dx, self.bed),
+                                            (p.x, self.bed), (p.x, p.top),
+                                            (p.x - self.wall_layers * dx, p.top)]))
+                         for p in self.paddles] if guard else []
         return Built(x=xs, z=zs, u=u, w=w, kind=kind, body=body, bodies=bodies,
                      measures=self.measures, solid_ids=ids, outlines=outlines,
+                     body_outlines=body_outlines,
                      sound={"coefsound": coefsound, "reason": why},
                      paddles=self.paddles, samplers=self.samplers,
                      zones=self.zones, gauges=self.gauges, probes=self.probes, config=config,

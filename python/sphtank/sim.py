@@ -392,13 +392,16 @@ class Simulation:
                                                 float(volume0), h))
         return h[0]
 
-    def add_solid(self, vertices: ArrayLike) -> int:
-        """A fixed solid outline that fluid particles may not enter (solids.h).
+    def add_solid(self, vertices: ArrayLike, body: int | None = None) -> int:
+        """A solid outline that fluid particles may not enter (solids.h).
 
         Parameters
         ----------
         vertices : array_like
-            The (x, z) vertices [m].
+            The (x, z) vertices [m]; for a body's, where they are at zero
+            displacement.
+        body : int, optional
+            The body (add_body) it moves with; fixed by default.
 
         Returns
         -------
@@ -410,8 +413,11 @@ class Simulation:
             raise ValueError(f"solid vertices must be (x, z) pairs, got shape {v.shape}")
         x, z = np.ascontiguousarray(v[:, 0]), np.ascontiguousarray(v[:, 1])
         h = ffi.new("int32_t *")
-        self._check(lib.sph_sim_add_solid(self._h, len(v), ffi.cast("double *", x.ctypes.data),
-                                          ffi.cast("double *", z.ctypes.data), h))
+        xp, zp = ffi.cast("double *", x.ctypes.data), ffi.cast("double *", z.ctypes.data)
+        if body is None:
+            self._check(lib.sph_sim_add_solid(self._h, len(v), xp, zp, h))
+        else:
+            self._check(lib.sph_sim_add_body_solid(self._h, int(body), len(v), xp, zp, h))
         return h[0]
 
     def section_volume(self, handle: int) -> float:
