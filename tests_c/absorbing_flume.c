@@ -150,6 +150,16 @@ int main(int argc, char **argv)
            "%.0f ns per particle-step; paddle at %.5f m, surface at the paddle %.5f m\n",
            b.n, steps, threads, sph_sim_time(sim), 1e9 * (t1 - t0) / ((double)steps * b.n),
            disp, z);
+    {
+        sph_stats st;
+        double all;
+        sph_sim_stats(sim, &st);
+        all = st.t_neighbors + st.t_forces + st.t_integrate + st.t_filter + st.t_damping;
+        printf("  of the library's time: neighbours %.0f%%, forces %.0f%%, integration "
+               "%.0f%%, filter %.0f%%, damping %.0f%%\n", 100.0 * st.t_neighbors / all,
+               100.0 * st.t_forces / all, 100.0 * st.t_integrate / all,
+               100.0 * st.t_filter / all, 100.0 * st.t_damping / all);
+    }
     sph_sim_free(sim);
     free(b.x);
     free(b.z);

@@ -225,6 +225,20 @@ def test_wall_force_follows_linear_standing_wave_theory(tmp_path_factory):
         assert abs(m[f"pressure_z{z}_amplitude_error"]) < 0.15, z
 
 
+def test_second_order_generation_matches_stokes_without_a_free_harmonic(tmp_path_factory):
+    # the corrected paddle alone (about 5 minutes on one thread); the
+    # comparison with the sinusoidal paddle is the slow test below
+    out, _ = run_case("second_order", tmp_path_factory, variants=["order2"])
+    m = common_files(os.path.join(out, "order2"))["metrics"]
+    # Stokes' bound harmonic within 10% (measured -0.02% at H/dx 2.5)
+    assert abs(m["second_harmonic_error"]) < 0.10
+    # a free harmonic beating with the bound one spreads a2 along the array:
+    # measured 0.16 of Stokes' a2 with the correction, 1.00 without it; 0.5
+    # lies a factor 2 or more from both
+    assert m["second_harmonic_spread"] < 0.5
+
+
+@pytest.mark.slow
 def test_second_order_generation_suppresses_the_free_harmonic(tmp_path_factory):
     # both variants in one test (about 10 minutes on one thread): the
     # comparison needs both, and pytest's workers do not share folders
@@ -232,8 +246,7 @@ def test_second_order_generation_suppresses_the_free_harmonic(tmp_path_factory):
     for v in ("order1", "order2"):
         common_files(os.path.join(out, v))
     top = variant_summary(out, ["order1", "order2"])["metrics"]
-    # Stokes' bound harmonic within 10% with the correction (measured -0.02%
-    # at H/dx 2.5), where a sinusoidal paddle's is 40% off on average
+    # a sinusoidal paddle's bound harmonic is 40% off on average
     assert abs(top["order2_second_harmonic_error"]) < 0.10
     assert abs(top["order1_second_harmonic_error"]) > 0.2
     # the free harmonic's beat along half its length: at least 3x smaller

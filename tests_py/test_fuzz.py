@@ -161,9 +161,12 @@ def test_any_command_line_exits_with_a_status(tmp_path_factory, flags, values):
     import contextlib
     from sphtank import cli
     out = str(tmp_path_factory.mktemp("cli"))
-    argv = ["run", "still_water", "--out", out, "--quiet", "--t-end", "0.002"]
+    argv = ["run", "still_water", "--out", out, "--quiet"]
     for f, v in zip(flags, values):
         argv += [f, v]
+    # every value above is checked as it is parsed; these come last so that a
+    # valid draw such as --t-end 1e9 cannot make the run itself endless
+    argv += ["--t-end", "0.002", "--max-wall", "30"]
     err = io.StringIO()
     with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
         try:
