@@ -31,6 +31,11 @@ typedef struct sph_solid {
     int32_t body;                 /* the body it moves with, or -1 */
     double *xr, *zr;              /* a body's outline at zero displacement */
     double cx, cz, vx, vz, omega; /* the body's centre and velocity at the stage */
+    /* a fixed solid's cells of side cell over its bounding box, nonzero where
+     * a point may be inside (solids.c); NULL for a body's solid */
+    unsigned char *mask;
+    long mnx, mnz;
+    double inv_cell;
 } sph_solid;
 
 /* Every failure goes through here (one breakpoint catches them all): formats
@@ -210,14 +215,26 @@ void sph_measure_sections_step(sph_sim *sim);
 int sph_solids_put_back(const sph_sim *sim, double x0, double z0, double *x, double *z,
                         double *u, double *w);
 
-/* Whether (x, z) lies in the bounding box of any solid: the cheap test that
- * spares almost every particle the call above. */
+/* Whether (x, z) may be inside a solid: in its bounding box and, for a fixed
+ * solid, in a cell of its mask; the cheap test that spares almost every
+ * particle the call above. */
 static inline int sph_solids_near(const sph_solid *sol, size_t n, double x, double z)
 {
     size_t k;
-    for (k = 0; k < n; ++k)
-        if (x >= sol[k].xlo && x <= sol[k].xhi && z >= sol[k].zlo && z <= sol[k].zhi)
+    for (k = 0; k < n; ++k) {
+        long ix, iz;
+        if (!(x >= sol[k].xlo && x <= sol[k].xhi && z >= sol[k].zlo && z <= sol[k].zhi))
+            continue;
+        if (!sol[k].mask)
             return 1;
+        /* a tank's outline boxes the whole fluid: its cells clear most of it */
+        ix = (long)((x - sol[k].xlo) * sol[k].inv_cell);
+        iz = (long)((z - sol[k].zlo) * sol[k].inv_cell);
+        ix = ix < sol[k].mnx ? ix : sol[k].mnx - 1;
+        iz = iz < sol[k].mnz ? iz : sol[k].mnz - 1;
+        if (sol[k].mask[iz * sol[k].mnx + ix])
+            return 1;
+    }
     return 0;
 }
 void sph_solids_free(sph_sim *sim);

@@ -18,6 +18,50 @@ static void bounding_box(sph_solid *sol)
     }
 }
 
+static int inside(const sph_solid *sol, double px, double pz);
+
+static double edge_distance2(const sph_solid *sol, size_t k, double px, double pz)
+{
+    const size_t j = (k + 1) % sol->n;
+    const double qx = sol->x[j] - sol->x[k], qz = sol->z[j] - sol->z[k];
+    const double q2 = qx * qx + qz * qz;
+    double f = q2 > 0.0 ? ((px - sol->x[k]) * qx + (pz - sol->z[k]) * qz) / q2 : 0.0;
+    double ex, ez;
+    f = f < 0.0 ? 0.0 : f > 1.0 ? 1.0 : f;
+    ex = sol->x[k] + f * qx - px;
+    ez = sol->z[k] + f * qz - pz;
+    return ex * ex + ez * ez;
+}
+
+/* Marks the cells a point inside the fixed solid may lie in: those whose
+ * centre is inside or within half a diagonal of an edge (a cell that no edge
+ * enters is wholly inside or wholly outside). Cells are a spacing wide, wider
+ * where cells times vertices would pass 5e7 (the cost of this pass). Without
+ * memory for it, the solid keeps the bounding box alone. */
+static void build_mask(sph_solid *sol, double dx)
+{
+    const double wx = sol->xhi - sol->xlo, wz = sol->zhi - sol->zlo;
+    double cell = fmax(dx, sqrt(wx * wz * (double)sol->n / 5e7)), reach2;
+    long ix, iz;
+    size_t k;
+    sol->mnx = (long)ceil(wx / cell) + 1;
+    sol->mnz = (long)ceil(wz / cell) + 1;
+    sol->inv_cell = 1.0 / cell;
+    sol->mask = sph_alloc((size_t)sol->mnx * (size_t)sol->mnz, 1);
+    if (!sol->mask)
+        return;
+    /* half a diagonal, with room for rounding */
+    reach2 = 0.5 * cell * cell * (1.0 + 1e-6);
+    for (iz = 0; iz < sol->mnz; ++iz)
+        for (ix = 0; ix < sol->mnx; ++ix) {
+            const double px = sol->xlo + (ix + 0.5) * cell, pz = sol->zlo + (iz + 0.5) * cell;
+            unsigned char m = (unsigned char)inside(sol, px, pz);
+            for (k = 0; k < sol->n && !m; ++k)
+                m = edge_distance2(sol, k, px, pz) <= reach2;
+            sol->mask[iz * sol->mnx + ix] = m;
+        }
+}
+
 static sph_status add_solid(sph_sim *s, int32_t body, size_t n, const double *x,
                             const double *z, int32_t *handle)
 {
@@ -59,6 +103,8 @@ static sph_status add_solid(sph_sim *s, int32_t body, size_t n, const double *x,
         memcpy(sol->zr, z, n * sizeof *z);
     }
     bounding_box(sol);
+    if (body < 0)
+        build_mask(sol, s->cfg.dx);
     if (handle)
         *handle = (int32_t)s->nsolids;
     s->nsolids++;
@@ -116,8 +162,11 @@ size_t sph_sim_solid_count(const sph_sim *s) { return s ? s->nsolids : 0; }
 
 void sph_solids_free(sph_sim *s)
 {
-    while (s->nsolids)
-        free(s->solids[--s->nsolids].x);
+    while (s->nsolids) {
+        --s->nsolids;
+        free(s->solids[s->nsolids].x);
+        free(s->solids[s->nsolids].mask);
+    }
     free(s->solids);
     s->solids = NULL;
 }
@@ -148,8 +197,8 @@ static size_t crossed_edge(const sph_solid *sol, double ax, double az, double bx
         const size_t j = (k + 1) % sol->n;
         const double qx = sol->x[j] - sol->x[k], qz = sol->z[j] - sol->z[k];
         const double wx = sol->x[k] - ax, wz = sol->z[k] - az;
-        const double den = rx * qz - rz * qx, q2 = qx * qx + qz * qz;
-        double f, ex, ez, d;
+        const double den = rx * qz - rz * qx;
+        double d;
         if (den != 0.0) {
             const double t = (wx * qz - wz * qx) / den, u = (wx * rz - wz * rx) / den;
             if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0 && t < best_t) {
@@ -158,11 +207,7 @@ static size_t crossed_edge(const sph_solid *sol, double ax, double az, double bx
             }
         }
         /* distance from the end of the path to this edge */
-        f = q2 > 0.0 ? ((bx - sol->x[k]) * qx + (bz - sol->z[k]) * qz) / q2 : 0.0;
-        f = f < 0.0 ? 0.0 : f > 1.0 ? 1.0 : f;
-        ex = sol->x[k] + f * qx - bx;
-        ez = sol->z[k] + f * qz - bz;
-        d = ex * ex + ez * ez;
+        d = edge_distance2(sol, k, bx, bz);
         if (d < best_d) {
             best_d = d;
             near = k;

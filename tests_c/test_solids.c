@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "helpers.h"
+#include "../libsph/internal.h" /* the cell mask is internal */
 
 /* One fluid particle at (x, z) with velocity (u, w) above a bed (z < 0) of
  * boundary particles, in a domain deep enough that nothing leaves it. */
@@ -255,5 +256,65 @@ Test(solids, bad_outlines_are_refused)
     cr_assert(strstr(sph_sim_last_error(sim), "body 0 does not exist"), "%s",
               sph_sim_last_error(sim));
     cr_assert(sph_sim_solid_count(sim) == 0, "nothing was added");
+    sph_sim_free(sim);
+}
+
+/* The test's own even-odd rule, and the distance to the nearest edge. */
+static int in_outline(size_t n, const double *x, const double *z, double px, double pz,
+                      double *dmin)
+{
+    size_t k, j;
+    int in = 0;
+    *dmin = HUGE_VAL;
+    for (k = 0, j = n - 1; k < n; j = k++) {
+        const double qx = x[k] - x[j], qz = z[k] - z[j];
+        double f = ((px - x[j]) * qx + (pz - z[j]) * qz) / (qx * qx + qz * qz);
+        f = f < 0.0 ? 0.0 : f > 1.0 ? 1.0 : f;
+        *dmin = fmin(*dmin, hypot(x[j] + f * qx - px, z[j] + f * qz - pz));
+        if ((z[k] > pz) != (z[j] > pz) && px < x[j] + (pz - z[j]) * qx / qz)
+            in = !in;
+    }
+    return in;
+}
+
+/* A tank's outline boxes the whole fluid, so the bounding box alone sends
+ * every particle to the exact test; the cell mask must clear most of the
+ * fluid and never a point inside the outline. */
+Test(solids, the_cell_mask_never_clears_a_point_inside_a_tank_outline)
+{
+    sph_sim *sim = one_particle(0.5, 0.1, 0.0, 0.0, SPH_BOUNDARY_EXTRAPOLATED);
+    /* a U (bed and two walls, 0.2 m thick) with a 1:3 slope on the right:
+     * concave, with edges along and across the cells */
+    const double x[] = {-0.2, 1.4, 1.4, 1.2, 1.2, 0.6, 0.0, 0.0, -0.2};
+    const double z[] = {-0.2, -0.2, 0.8, 0.8, 0.2, 0.0, 0.0, 0.8, 0.8};
+    const size_t n = sizeof x / sizeof x[0];
+    const sph_solid *sol;
+    long k, inside = 0, cleared = 0, water = 0;
+    unsigned seed = 12345u;
+    cr_assert(sph_sim_add_solid(sim, n, x, z, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    sol = &sim->solids[0];
+    cr_assert(sol->mask, "a fixed solid has a mask");
+    for (k = 0; k < 400000; ++k) {
+        double px, pz, d;
+        int in;
+        seed = seed * 1664525u + 1013904223u;
+        px = -0.3 + 1.8 * (seed >> 8) / 16777216.0;
+        seed = seed * 1664525u + 1013904223u;
+        pz = -0.3 + 1.2 * (seed >> 8) / 16777216.0;
+        in = in_outline(n, x, z, px, pz, &d);
+        if (d < 1e-9)
+            continue; /* on an edge either answer is right */
+        if (in) {
+            ++inside;
+            cr_assert(sph_solids_near(sol, 1, px, pz), "(%.9f, %.9f) is inside but cleared",
+                      px, pz);
+        } else if (px > 0.1 && px < 1.1 && pz > 0.3 && pz < 0.7) {
+            /* open water more than 2.5 spacings from any face */
+            ++water;
+            cleared += !sph_solids_near(sol, 1, px, pz);
+        }
+    }
+    cr_assert(inside > 50000, "the sample reached the outline (%ld points)", inside);
+    cr_assert(cleared == water, "open water is cleared (%ld of %ld)", cleared, water);
     sph_sim_free(sim);
 }
