@@ -132,7 +132,7 @@ test-c: $(TEST_BIN) $(FLUME_BIN)
 # with the 57-test suite), which LeakSanitizer reports
 check-asan:
 	$(MAKE) BUILD=build-asan OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" build-asan/tests_c/run_tests
-	OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-asan/tests_c/run_tests --jobs 2
+	OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-asan/tests_c/run_tests --jobs 1
 
 # its own build: the whole-run tests get 40 times their time limit (valgrind
 # runs them tens of times slower)
