@@ -54,7 +54,7 @@ class Seawall(Case):
         s.fill(x1=CREST_END)  # the lee of the dike starts dry
         # overtopping water falls ~0.4 m into the lee at ~3 m/s: coefsound 20
         # keeps its Mach number below 0.1 (10 gives 0.2)
-        s.physics(sps=True, coefsound=20.0)
+        s.physics(sps=True)
         for x in GAUGES:
             s.gauge(x, name=f"eta_x{x:.2f}")
         s.overtopping(CREST_END, name="crest")  # across the landward end of the crest

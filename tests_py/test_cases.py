@@ -199,10 +199,12 @@ def seawall(tmp_path_factory):
 
 def test_seawall_runs_with_sps(seawall):
     out, res = seawall
-    # the overtopping jet falls into the lee at up to ~4.5 m/s: Mach 0.067 at
-    # dx 0.05 m, 0.085 at 0.025 m (coefsound 20); a bound of 0.15 keeps
-    # density errors ~Ma^2 near 2%
-    info = common_files(out, max_mach=0.15)
+    # the overtopping jet runs down the dike's lee at up to ~5.2 m/s (measured
+    # at coefsound 20); the default coefsound takes jet and fall together
+    # (5.15 m/s: 23.5), which keeps it under the weakly compressible bound
+    # (Mach 0.054 measured)
+    info = common_files(out)
+    assert info["speed_of_sound"]["coefsound"] == 23.5
     assert info["config"]["sps"] == 1
     m = info["metrics"]
     assert 0.5 * 0.16 < m["WG2_height_m"] < 2.0 * 0.16

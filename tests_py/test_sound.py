@@ -72,9 +72,11 @@ def test_a_vertical_wall_is_not_a_beach():
     assert flume().build().config["coefsound"] == s.build().config["coefsound"] == 10.0
 
 
-def test_a_dry_lee_below_the_crest_counts_the_fall():
+def test_a_dry_lee_below_the_crest_counts_the_fall_with_the_jet():
     # dike crest 0.1 m above the level, the lee falls to the bed: the water
-    # that overtops can drop from the wave's crest to the bed behind
+    # that overtops can drop from the wave's crest to the bed behind, and it
+    # arrives as the jet of a wave breaking on the dike's face, so the jet's
+    # speed and the dam-break front of the drop add in energy
     s = st.Scene(dx=0.02, depth=0.3)
     s.tank(length=3.0, height=0.7)
     s.piston(wave=st.RegularWave(0.1, 1.5))
@@ -84,8 +86,12 @@ def test_a_dry_lee_below_the_crest_counts_the_fall():
     assert "onto dry ground" in b.sound["reason"]
     drop = float(b.sound["reason"].split("falls ")[1].split(" m")[0])
     assert drop == pytest.approx(0.3 + 0.1, abs=0.03)  # level + H - bed (ground near x1)
+    omega = 2 * math.pi / 1.5
+    jet = 1.8 * omega / st.waves.wave_number(omega, 0.3)
+    assert "breaking jet" in b.sound["reason"]
     assert b.config["coefsound"] == pytest.approx(
-        math.ceil(2 * 2 * math.sqrt(G * drop) / (0.1 * math.sqrt(G * 0.3))) / 2, abs=0.5)
+        math.ceil(2 * math.hypot(jet, 2 * math.sqrt(G * drop)) / (0.1 * math.sqrt(G * 0.3))) / 2,
+        abs=0.5)  # the drop is read back to 3 digits
 
 
 def test_a_number_is_kept_and_a_bad_value_refused():

@@ -18,7 +18,11 @@ compression 1/coefsound^2 is 1% there):
   paddle);
 - water above a dry part of the tank that lies lower than the water's top
   (a dam break's column, the lee of a dike): the front of a dam break of
-  that height on a dry bed, 2 sqrt(g drop) (Ritter);
+  that height on a dry bed, 2 sqrt(g drop) (Ritter); where that ground lies
+  behind a crest that a breaking wave overtops, the jet arrives with its own
+  speed, so the two add in energy, sqrt(jet^2 + 4 g drop) (the seawall
+  case's fastest particle, 5.2 m/s at dx 0.05 m, ran down the dike's lee
+  slope: its jet alone gives 3.65 m/s, the fall alone 3.6, together 5.15);
 - twice the largest initial velocity given by initial_velocity().
 
 The height of a wave is its target height; for an irregular sea the highest
@@ -89,27 +93,44 @@ def _ground(x, bed, solids):
 
 def _drop(scene, tank, fluid, wave_height):
     """How far the water can fall onto a dry part of the tank: the water's
-    top (with the highest wave's crest) above the lowest dry ground."""
+    top (with the highest wave's crest) above the lowest dry ground, and the
+    same for the dry ground behind a crest (higher ground between it and the
+    nearest water: a dike's lee, not a beach above the still level).
+    Returns (drop, x, lee drop, lee x); 0 and None where there is none."""
     dx = scene.dx
     columns = np.arange(tank["x0"] + 0.5 * dx, tank["x1"], dx)
     xs = np.sort(fluid[:, 0])
     if xs.size == 0 or columns.size == 0:
-        return 0.0, None
+        return 0.0, None, 0.0, None
     i = np.clip(np.searchsorted(xs, columns), 1, xs.size - 1)
     near = np.minimum(np.abs(xs[i] - columns), np.abs(xs[i - 1] - columns))
-    dry = columns[near > dx]
+    wet = np.flatnonzero(near <= dx)
+    dry = np.flatnonzero(near > dx)
     if dry.size == 0:
-        return 0.0, None
-    ground = np.array([_ground(x, scene.bed, scene._solids) for x in dry])
+        return 0.0, None, 0.0, None
+    ground = np.array([_ground(x, scene.bed, scene._solids) for x in columns])
     top = max(float(fluid[:, 1].max()) + 0.5 * dx, scene.level + wave_height)
-    k = int(np.argmin(ground))
-    return top - ground[k], float(dry[k])
+    k = dry[int(np.argmin(ground[dry]))]
+    lee = []
+    for j in dry:
+        m = np.searchsorted(wet, j)
+        sides = [wet[m - 1]] if m > 0 else []
+        sides += [wet[m]] if m < wet.size else []
+        n = min(sides, key=lambda a: abs(a - j))
+        crest = ground[min(n, j):max(n, j) + 1].max()
+        if crest > ground[j] + dx:
+            lee.append(j)
+    if not lee:
+        return top - ground[k], float(columns[k]), 0.0, None
+    kl = lee[int(np.argmin(ground[lee]))]
+    return top - ground[k], float(columns[k]), top - ground[kl], float(columns[kl])
 
 
 def choose(scene, tank, fluid, u, w):
     """(coefsound, reason) for the built scene."""
     g, d = scene.g, scene.depth
     speeds = [(0.0, "still water")]
+    jets = []  # breaking crests' speeds
     for p in scene.paddles:
         h, c = _height_and_celerity(p, d, g)
         if h <= 0.0:
@@ -123,6 +144,7 @@ def choose(scene, tank, fluid, u, w):
         where = "is steeper than half the Miche limit" if steep else \
             _breaks_on(scene._solids, scene.level, h)
         if where:
+            jets.append(JET * c)
             speeds.append((JET * c, f"the {h:.3g} m wave {where}: {JET:g} x its celerity "
                                     f"{c:.3g} m/s"))
         elif not p.absorbing and not scene.zones and tank["right_wall"]:
@@ -135,11 +157,17 @@ def choose(scene, tank, fluid, u, w):
             speeds.append((orbital, f"the {h:.3g} m wave's orbital speed at a wall, "
                                     f"omega H coth(kd) = {orbital:.3g} m/s"))
     heights = [_height_and_celerity(p, d, g)[0] for p in scene.paddles]
-    drop, at = _drop(scene, tank, fluid, max(heights, default=0.0))
+    drop, at, lee, lee_at = _drop(scene, tank, fluid, max(heights, default=0.0))
     if drop > 0.0:
         v = 2.0 * math.sqrt(g * drop)
         speeds.append((v, f"water falls {drop:.3g} m onto dry ground at x = {at:.3g} m: "
                           f"a dam-break front 2 sqrt(g drop) = {v:.3g} m/s"))
+    if lee > 0.0 and jets:
+        jet = max(jets)
+        v = math.hypot(jet, 2.0 * math.sqrt(g * lee))
+        speeds.append((v, f"a breaking jet of {jet:.3g} m/s overtops and falls {lee:.3g} m "
+                          f"onto dry ground at x = {lee_at:.3g} m: sqrt(jet^2 + 4 g drop) = "
+                          f"{v:.3g} m/s"))
     if len(u):
         v0 = 2.0 * float(np.max(np.hypot(u, w)))
         speeds.append((v0, f"twice the largest initial velocity, {v0:.3g} m/s"))
