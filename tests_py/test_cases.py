@@ -396,7 +396,10 @@ def test_overtopping_irregular_short_run_keeps_its_records(tmp_path_factory):
     metrics that need the window are null, not an error (the case's 390 s
     run is in results/overtopping_irregular)."""
     out, results = run_case("overtopping_irregular", tmp_path_factory, t_end=10.0)
-    info = common_files(out, max_mach=0.15)
+    info = common_files(out)
     assert info["metrics"] is None and info["metrics_error"]
     assert info["excluded"] == 0
-    assert info["speed_of_sound"]["coefsound"] > 10  # breaking on the dike's slope
+    # a wave breaking on the dike's slope overtops and falls onto the lee's
+    # plateau: jet and fall together (3.86 m/s: 19.5)
+    assert info["speed_of_sound"]["coefsound"] == 19.5
+    assert "overtops" in info["speed_of_sound"]["reason"]
