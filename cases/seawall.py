@@ -52,8 +52,8 @@ class Seawall(Case):
         s.piston(wave=WAVE, absorbing=True)
         s.solid(DIKE, name="dike")
         s.fill(x1=CREST_END)  # the lee of the dike starts dry
-        # overtopping water falls ~0.4 m into the lee at ~3 m/s: coefsound 20
-        # keeps its Mach number below 0.1 (10 gives 0.2)
+        # the default coefsound takes the breaking jet and its fall down the
+        # dry lee together (sound.py); at a fixed 20 the run reached Mach 0.117
         s.physics(sps=True)
         for x in GAUGES:
             s.gauge(x, name=f"eta_x{x:.2f}")
