@@ -31,6 +31,9 @@ typedef struct sph_solid {
     int32_t body;                 /* the body it moves with, or -1 */
     double *xr, *zr;              /* a body's outline at zero displacement */
     double cx, cz, vx, vz, omega; /* the body's centre and velocity at the stage */
+    /* per edge, nonzero where the edge lies inside another solid (a paddle's
+     * lower edge on the bed): no face the water touches (solids.c) */
+    unsigned char *buried;
     /* a fixed solid's cells of side cell over its bounding box, nonzero where
      * a point may be inside (solids.c); NULL for a body's solid */
     unsigned char *mask;

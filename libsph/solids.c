@@ -20,6 +20,36 @@ static void bounding_box(sph_solid *sol)
 
 static int inside(const sph_solid *sol, double px, double pz);
 
+/* An edge is buried when the water side of it, half a spacing out, lies
+ * inside fixed solids all along it (sampled every half spacing): a paddle's
+ * lower edge on the bed, a dike's base, a face against the tank's end wall.
+ * A particle is never put back through one: found inside a paddle that had
+ * overrun it on the bed, the nearest edge was the paddle's lower one, and
+ * through it the particle went into the bed and came out behind the paddle. */
+static void mark_buried(const sph_sim *s, sph_solid *sol)
+{
+    const double layer = 0.5 * s->cfg.dx;
+    size_t k, m, b;
+    for (k = 0; k < sol->n; ++k) {
+        const size_t j = (k + 1) % sol->n;
+        const double qx = sol->x[j] - sol->x[k], qz = sol->z[j] - sol->z[k];
+        const double len = sqrt(qx * qx + qz * qz);
+        const double nx = sol->orient * qz / len, nz = -sol->orient * qx / len;
+        const size_t ns = (size_t)ceil(len / layer) + 1;
+        int covered = len > 0.0;
+        for (m = 0; m < ns && covered; ++m) {
+            const double f = (m + 0.5) / ns;
+            const double px = sol->x[k] + f * qx + layer * nx;
+            const double pz = sol->z[k] + f * qz + layer * nz;
+            covered = 0;
+            for (b = 0; b < s->nsolids && !covered; ++b)
+                covered = &s->solids[b] != sol && s->solids[b].body < 0 &&
+                          inside(&s->solids[b], px, pz);
+        }
+        sol->buried[k] = (unsigned char)covered;
+    }
+}
+
 static double edge_distance2(const sph_solid *sol, size_t k, double px, double pz)
 {
     const size_t j = (k + 1) % sol->n;
@@ -102,14 +132,22 @@ static sph_status add_solid(sph_sim *s, int32_t body, size_t n, const double *x,
         memcpy(sol->xr, x, n * sizeof *x);
         memcpy(sol->zr, z, n * sizeof *z);
     }
+    sol->buried = calloc(n, 1);
+    if (!sol->buried) {
+        free(sol->x);
+        return sph_fail(s, SPH_ENOMEM, "out of memory for a solid of %zu vertices", n);
+    }
     bounding_box(sol);
     if (body < 0)
         build_mask(sol, s->cfg.dx);
     if (handle)
         *handle = (int32_t)s->nsolids;
     s->nsolids++;
-    if (body >= 0)
-        sph_solids_follow(s, s->t);
+    /* a fixed solid may bury edges of every solid */
+    for (k = 0; k < s->nsolids; ++k)
+        if (s->solids[k].body < 0)
+            mark_buried(s, &s->solids[k]);
+    sph_solids_follow(s, s->t);
     return SPH_OK;
 }
 
@@ -155,6 +193,7 @@ void sph_solids_follow(sph_sim *s, double t)
             sol->z[v] = sol->cz + sn * rx + cs * rz;
         }
         bounding_box(sol);
+        mark_buried(s, sol);
     }
 }
 
@@ -166,6 +205,7 @@ void sph_solids_free(sph_sim *s)
         --s->nsolids;
         free(s->solids[s->nsolids].x);
         free(s->solids[s->nsolids].mask);
+        free(s->solids[s->nsolids].buried);
     }
     free(s->solids);
     s->solids = NULL;
@@ -187,18 +227,24 @@ static int inside(const sph_solid *sol, double px, double pz)
 }
 
 /* The edge the path (ax, az) -> (bx, bz) first crosses, or the one nearest
- * to its end when the path starts inside too. */
+ * to its end when the path starts inside too; buried edges count only when
+ * every edge is buried. */
 static size_t crossed_edge(const sph_solid *sol, double ax, double az, double bx, double bz)
 {
     const double rx = bx - ax, rz = bz - az;
-    double best_t = HUGE_VAL, best_d = HUGE_VAL;
+    int any_face = 0;
     size_t k, e = SIZE_MAX, near = 0;
+    double best_t = HUGE_VAL, best_d = HUGE_VAL;
+    for (k = 0; k < sol->n && !any_face; ++k)
+        any_face = !sol->buried[k];
     for (k = 0; k < sol->n; ++k) {
         const size_t j = (k + 1) % sol->n;
         const double qx = sol->x[j] - sol->x[k], qz = sol->z[j] - sol->z[k];
         const double wx = sol->x[k] - ax, wz = sol->z[k] - az;
         const double den = rx * qz - rz * qx;
         double d;
+        if (any_face && sol->buried[k])
+            continue;
         if (den != 0.0) {
             const double t = (wx * qz - wz * qx) / den, u = (wx * rz - wz * rx) / den;
             if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0 && t < best_t) {

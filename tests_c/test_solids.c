@@ -318,3 +318,56 @@ Test(solids, the_cell_mask_never_clears_a_point_inside_a_tank_outline)
     cr_assert(cleared == water, "open water is cleared (%ld of %ld)", cleared, water);
     sph_sim_free(sim);
 }
+
+/* A fluid particle in the bottom row (half a spacing above the bed) that a
+ * paddle on the bed slowly overruns. Once it has got inside the paddle's
+ * outline without crossing an edge in that step, the edge nearest to it is
+ * the paddle's lower edge, which lies on the bed and is no face the water
+ * touches: put back through it, the particle went into the bed and came out
+ * behind the paddle. Edges buried in another solid are not faces. */
+static void overrun_on_the_bed(double z)
+{
+    sph_config cfg = sph_config_default();
+    sph_sim *sim = NULL;
+    const double dx = 0.02;
+    const int nl = sph_config_wall_layers(&cfg);
+    const double bx[4] = {-1.0, -1.0, 1.5, 1.5}, bz[4] = {-0.5, 0.0, 0.0, -0.5};
+    const double px[4] = {-nl * dx, 0.0, 0.0, -nl * dx}, pz[4] = {0.0, 0.0, 0.4, 0.4};
+    double x = -0.3 * dx, zz = z, u = 0.0, w = 0.0;
+    int32_t id = -1;
+    int k, returned = 0;
+    cfg.dx = dx;
+    cfg.depth = 0.2;
+    cfg.xmin = -1.0;
+    cfg.xmax = 1.5;
+    cfg.zmin = -1.0;
+    cfg.zmax = 1.0;
+    cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_body(sim, 0.0, 0.0, &id) == SPH_OK && id == 0, "%s",
+              sph_sim_last_error(sim));
+    cr_assert(sph_sim_add_solid(sim, 4, bx, bz, NULL) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_body_solid(sim, 0, 4, px, pz, NULL) == SPH_OK, "%s",
+              sph_sim_last_error(sim));
+    /* the paddle advances a twentieth of a spacing a step relative to the
+     * particle, which starts inside its first half spacing */
+    for (k = 0; k < 80; ++k) {
+        const double x0 = x, z0 = zz;
+        x -= 0.05 * dx;
+        returned += sph_solids_put_back(sim, x0, z0, &x, &zz, &u, &w);
+        cr_assert(x >= -0.5 * dx - 1e-12, "step %d: (%g, %g) is past the paddle's first "
+                  "layer (x = %g)", k, x, zz, -0.5 * dx);
+        cr_assert(zz >= -1e-12, "step %d: put into the bed to z = %g", k, zz);
+    }
+    cr_assert(returned >= 1, "the paddle's face put it back (%d returns)", returned);
+    sph_sim_free(sim);
+}
+
+Test(solids, a_particle_overrun_on_the_bed_stays_in_front_of_the_paddle)
+{
+    overrun_on_the_bed(0.5 * 0.02 + 1e-4);
+}
+
+Test(solids, a_particle_overrun_just_below_the_bottom_row_stays_in_front_too)
+{
+    overrun_on_the_bed(0.5 * 0.02 - 1e-4);
+}

@@ -6,7 +6,11 @@
  * pressure has failed to hold it) is put back in front of the surface and
  * loses its velocity into the wall. Particles that stay in front of the
  * first layer are left to the wall's pressure, so calm runs are unchanged;
- * a run counts the particles put back (sph_stats.wall_returns). */
+ * a run counts the particles put back (sph_stats.wall_returns). A particle
+ * goes back through the edge its path crossed in the stage, or else the
+ * nearest edge, never through an edge that lies inside fixed solids all
+ * along its water side (a paddle's lower edge on the bed, a dike's base):
+ * outlines may overlap, and the overlap is not a face. */
 #ifndef SPH_SOLIDS_H
 #define SPH_SOLIDS_H
 
