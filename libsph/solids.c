@@ -279,13 +279,29 @@ static int put_back(const sph_solid *sol, double layer, double ax, double az, do
     const double len = sqrt(qx * qx + qz * qz);
     /* outward normal of a counter-clockwise outline is the edge turned clockwise */
     const double nx = sol->orient * qz / len, nz = -sol->orient * qx / len;
-    const double past = (sol->x[k] - *x) * nx + (sol->z[k] - *z) * nz - layer;
-    double out, vn;
-    if (!(past > 0.0))
-        return 0;
-    out = past + layer + fmin(past, layer);
-    *x += out * nx;
-    *z += out * nz;
+    /* where along the edge the particle lies: off its ends, its depth is the
+     * distance to the end, not to the edge's line (a particle inside a crest
+     * just behind the line of its short landward face sank through the dike
+     * never more than half a spacing from that line) */
+    const double f = ((*x - sol->x[k]) * qx + (*z - sol->z[k]) * qz) / (len * len);
+    double past, out, vn;
+    if (f > 0.0 && f < 1.0) {
+        past = (sol->x[k] - *x) * nx + (sol->z[k] - *z) * nz - layer;
+        if (!(past > 0.0))
+            return 0;
+        out = past + layer + fmin(past, layer);
+        *x += out * nx;
+        *z += out * nz;
+    } else {
+        const double ex = f <= 0.0 ? sol->x[k] : sol->x[j];
+        const double ez = f <= 0.0 ? sol->z[k] : sol->z[j];
+        past = hypot(*x - ex, *z - ez) - layer;
+        if (!(past > 0.0))
+            return 0;
+        /* in front of that end, as far out as it went past the line */
+        *x = ex + fmin(past, layer) * nx;
+        *z = ez + fmin(past, layer) * nz;
+    }
     /* the velocity into the wall relative to the wall's own (a body's
      * rigid motion at the particle; zero for a fixed solid) */
     vn = (*u - (sol->vx - sol->omega * (*z - sol->cz))) * nx +

@@ -371,3 +371,33 @@ Test(solids, a_particle_overrun_just_below_the_bottom_row_stays_in_front_too)
 {
     overrun_on_the_bed(0.5 * 0.02 - 1e-4);
 }
+
+/* A particle inside a dike's crest, just behind the line of the short face
+ * where the crest drops to a lower plateau, that keeps moving down. Only
+ * its distance to that face's line was checked, and it is less than half a
+ * spacing all the way down, so the particle was never put back and sank
+ * through the dike (seen at dx 0.02 m in overtopping_irregular, 0.29 m below
+ * the crest). Its distance to the outline is what says how deep it is. */
+Test(solids, a_particle_sinking_behind_a_short_face_is_put_back)
+{
+    const double dx = 0.02, layer = 0.5 * dx;
+    const double bx[4] = {-1.0, -1.0, 2.5, 2.5}, bz[4] = {-0.5, 0.0, 0.0, -0.5};
+    const double dkx[6] = {0.0, 1.5, 1.6, 1.6, 2.4, 2.4};
+    const double dkz[6] = {0.0, 0.5, 0.5, 0.42, 0.42, 0.0};
+    sph_sim *sim = one_particle(0.5, 0.1, 0.0, 0.0, SPH_BOUNDARY_EXTRAPOLATED);
+    double x = 1.6 - 0.2 * dx, z = 0.5 - 0.3 * dx, u = 0.0, w = -0.5;
+    int k, returned = 0;
+    cr_assert(sph_sim_add_solid(sim, 4, bx, bz, NULL) == SPH_OK, "%s", sph_last_error());
+    cr_assert(sph_sim_add_solid(sim, 6, dkx, dkz, NULL) == SPH_OK, "%s", sph_last_error());
+    for (k = 0; k < 400; ++k) {
+        const double x0 = x, z0 = z;
+        double d;
+        z -= 0.05 * dx;
+        returned += sph_solids_put_back(sim, x0, z0, &x, &z, &u, &w);
+        /* it walks down to 0.1 m above the base, so the base is never nearest */
+        cr_assert(!in_outline(6, dkx, dkz, x, z, &d) || d <= layer * (1.0 + 1e-9),
+                  "step %d: (%g, %g) is %g m inside the dike", k, x, z, d);
+    }
+    cr_assert(returned >= 1, "it was put back (%d returns)", returned);
+    sph_sim_free(sim);
+}
