@@ -43,6 +43,34 @@ def test_paddle_and_solid():
     assert b.paddles[0].motion()[0] == "piston"
 
 
+def test_an_inside_corner_of_a_solid_has_wall_particles_behind_it():
+    # a crest dropping onto a plateau: the water meets the drop's face and the
+    # plateau in a right-angled corner at (0.8, 0.12); each face's layers
+    # stop at its ends, and the corner's diagonal held none, so water was
+    # pushed into the solid there (it sank through a dike at dx 0.02 m)
+    dx = 0.02
+    dike = [(0.4, 0.0), (0.7, 0.2), (0.8, 0.2), (0.8, 0.12), (1.2, 0.12), (1.2, 0.0)]
+    s = st.Scene(dx=dx, depth=0.1)
+    s.tank(length=1.2, height=0.4)
+    s.solid(dike, name="dike")
+    s.fill(x1=0.4)
+    b = s.build()
+    nl = s.wall_layers
+    wall = np.column_stack([b.x[b.kind == BOUNDARY], b.z[b.kind == BOUNDARY]])
+    diag = wall[(wall[:, 0] > 0.8 - nl * dx) & (wall[:, 0] < 0.8) &
+                (wall[:, 1] > 0.12 - nl * dx) & (wall[:, 1] < 0.12)]
+    # the corner's diagonal is filled on the plateau's lattice (none before):
+    # three layers, the middle one shifted half a spacing, whose last point
+    # lies on the drop's line, outside this box; the first layer's point
+    # under the drop's middle layer, half a spacing from it, is left out
+    assert nl == 3 and len(diag) == 2 + 2 + 3, diag
+    d = np.hypot(*(diag[:, None, :] - wall[None, :, :]).transpose(2, 0, 1))
+    assert np.sort(d, axis=1)[:, 1].min() > 0.7 * dx, "the new ones crowd none"
+    assert np.all(geometry.inside_polygon(diag, np.array(dike)))
+    # a convex corner (the crest's) gains nothing: its faces' layers overlap
+    assert list(geometry.reflex_vertices(np.array(dike))) == [3]
+
+
 @pytest.mark.parametrize("coefh, layers", [(1.0, 2), (1.4, 3), (1.5, 4)])
 def test_walls_are_as_deep_as_the_kernel_reaches(coefh, layers):
     # every wall layer within 2h of the first fluid layer: floor(2 sqrt(2) coefh)

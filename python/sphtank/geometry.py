@@ -90,6 +90,17 @@ def distance_to_polygon(points, poly):
     return best
 
 
+def reflex_vertices(poly):
+    """Indices of the vertices where the polygon turns back on itself (its
+    inside angle above 180 degrees): where the water meets two of its faces
+    in a corner narrower than a straight line."""
+    sign = 1.0 if signed_area(poly) > 0.0 else -1.0
+    d_in = poly - np.roll(poly, 1, axis=0)
+    d_out = np.roll(poly, -1, axis=0) - poly
+    cross = d_in[:, 0] * d_out[:, 1] - d_in[:, 1] * d_out[:, 0]
+    return np.nonzero(sign * cross < -1e-12)[0]
+
+
 def outward_normals(poly):
     """Unit outward normal of each edge i -> i+1 of a polygon of either
     orientation."""

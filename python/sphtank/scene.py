@@ -653,14 +653,44 @@ class Scene:
             labels.append(np.full(len(pts[-1]), -1))
         for si, s in enumerate(self._solids):
             poly = s["poly"]
-            for (a, b), n in zip(zip(poly, np.roll(poly, -1, axis=0)),
-                                 geometry.outward_normals(poly)):
-                if max(a[1], b[1]) <= self.bed + 1e-9:
-                    continue  # lies on the bed
-                pts.append(geometry.layers(a, b, n, dx, nl))
-                labels.append(np.full(len(pts[-1]), si))
+            normals = geometry.outward_normals(poly)
+            on_bed = [max(a[1], b[1]) <= self.bed + 1e-9
+                      for a, b in zip(poly, np.roll(poly, -1, axis=0))]
+            faces = [geometry.layers(a, b, n, dx, nl)
+                     for (a, b), n, bed in zip(zip(poly, np.roll(poly, -1, axis=0)), normals,
+                                               on_bed) if not bed]
+            faces.append(self._corner_layers(poly, normals, on_bed, np.vstack(faces)))
+            pts += faces
+            labels += [np.full(len(f), si) for f in faces]
         kept, index = geometry.dedup(np.vstack(pts), 0.5 * dx, return_index=True)
         return kept, np.concatenate(labels)[index]
+
+    def _corner_layers(self, poly, normals, on_bed, faces):
+        """Wall particles behind the inside corners of a solid's faces (a
+        crest's drop onto a plateau). Each face's layers stop at its ends, so
+        the corner's diagonal had none, and water was pushed in there. One
+        face's layers carry on past the corner, a wall thickness into the
+        solid, on the face's own lattice; where that meets the other face's
+        staggered layers, a point nearer than 0.7 dx to one of them is left
+        out (the lattices' own neighbours are dx apart)."""
+        dx, nl = self.dx, self.wall_layers
+        n_v = len(poly)
+        out = [np.zeros((0, 2))]
+        for i in geometry.reflex_vertices(poly):
+            # the face leaving the corner, or the one arriving if that is the bed
+            k = i if not on_bed[i] else (i - 1) % n_v
+            if on_bed[k]:
+                continue
+            a, b, v = poly[k], poly[(k + 1) % n_v], poly[i]
+            step = nl * dx * (b - a) / float(np.hypot(*(b - a)))
+            ends = (v - step, v) if k == i else (v, v + step)
+            ext = geometry.layers(*ends, normals[k], dx, nl)
+            gap = np.hypot(*(ext[:, None, :] - faces[None, :, :]).transpose(2, 0, 1))
+            keep = geometry.inside_polygon(ext, poly) & \
+                (geometry.distance_to_polygon(ext, poly) > 0.45 * dx) & \
+                (gap.min(axis=1) > 0.7 * dx)
+            out.append(ext[keep])
+        return np.vstack(out)
 
     def build(self) -> Built:
         """Checks the scene and places its particles.
