@@ -327,22 +327,14 @@ Test(solids, the_cell_mask_never_clears_a_point_inside_a_tank_outline)
  * behind the paddle. Edges buried in another solid are not faces. */
 static void overrun_on_the_bed(double z)
 {
-    sph_config cfg = sph_config_default();
-    sph_sim *sim = NULL;
-    const double dx = 0.02;
-    const int nl = sph_config_wall_layers(&cfg);
+    sph_sim *sim = one_particle(0.5, 0.1, 0.0, 0.0, SPH_BOUNDARY_EXTRAPOLATED);
+    const double dx = sim->cfg.dx;
+    const int nl = sph_config_wall_layers(&sim->cfg);
     const double bx[4] = {-1.0, -1.0, 1.5, 1.5}, bz[4] = {-0.5, 0.0, 0.0, -0.5};
     const double px[4] = {-nl * dx, 0.0, 0.0, -nl * dx}, pz[4] = {0.0, 0.0, 0.4, 0.4};
     double x = -0.3 * dx, zz = z, u = 0.0, w = 0.0;
     int32_t id = -1;
     int k, returned = 0;
-    cfg.dx = dx;
-    cfg.depth = 0.2;
-    cfg.xmin = -1.0;
-    cfg.xmax = 1.5;
-    cfg.zmin = -1.0;
-    cfg.zmax = 1.0;
-    cr_assert(sph_sim_create(&sim, &cfg) == SPH_OK, "%s", sph_last_error());
     cr_assert(sph_sim_add_body(sim, 0.0, 0.0, &id) == SPH_OK && id == 0, "%s",
               sph_sim_last_error(sim));
     cr_assert(sph_sim_add_solid(sim, 4, bx, bz, NULL) == SPH_OK, "%s", sph_last_error());
