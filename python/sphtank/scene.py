@@ -653,12 +653,13 @@ class Scene:
             labels.append(np.full(len(pts[-1]), -1))
         for si, s in enumerate(self._solids):
             poly = s["poly"]
+            edges = list(zip(poly, np.roll(poly, -1, axis=0)))
             normals = geometry.outward_normals(poly)
-            on_bed = [max(a[1], b[1]) <= self.bed + 1e-9
-                      for a, b in zip(poly, np.roll(poly, -1, axis=0))]
+            on_bed = [max(a[1], b[1]) <= self.bed + 1e-9 for a, b in edges]
             faces = [geometry.layers(a, b, n, dx, nl)
-                     for (a, b), n, bed in zip(zip(poly, np.roll(poly, -1, axis=0)), normals,
-                                               on_bed) if not bed]
+                     for (a, b), n, bed in zip(edges, normals, on_bed) if not bed]
+            if not faces:
+                continue  # wholly on or under the bed
             faces.append(self._corner_layers(poly, normals, on_bed, np.vstack(faces)))
             pts += faces
             labels += [np.full(len(f), si) for f in faces]
