@@ -36,25 +36,29 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
     long a, fallback = 0;
 
 #ifdef _OPENMP
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : fallback)
+#pragma omp parallel num_threads(sph_list_team(s)) reduction(+ : fallback)
+#endif
+    {
+    int32_t *nbr = sph_list_buffer(s);
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 256)
 #endif
     for (a = 0; a < n; ++a) {
         size_t cnt, k;
-        const int32_t *nbr;
         /* moments, in coordinates scaled by 1/h */
         double a00, a01, a02, a11, a12, a22, m0, m1, m2;
         int wall = 0;
         if (s->kind[a] != SPH_FLUID)
             continue;
-        nbr = sph_neighbors_list(s->nb, (size_t)a, &cnt);
-        a00 = s->vol[a] * w0;
+        cnt = sph_neighbors_get(s->nb, (size_t)a, nbr);
+        a00 = s->mass[a] / s->rho[a] * w0;
         m0 = s->mass[a] * w0;
         a01 = a02 = a11 = a12 = a22 = m1 = m2 = 0.0;
         for (k = 0; k < cnt; ++k) {
             const int32_t b = nbr[k];
             const double dx = (s->x[a] - s->x[b]) * inv_h, dz = (s->z[a] - s->z[b]) * inv_h;
             const double wab = sph_kernel_shape(kernel, sqrt(dx * dx + dz * dz)) * inv_h2;
-            const double vw = s->vol[b] * wab, mw = s->mass[b] * wab;
+            const double vw = s->mass[b] / s->rho[b] * wab, mw = s->mass[b] * wab;
             a00 += vw;
             a01 += vw * dx;
             a02 += vw * dz;
@@ -83,6 +87,7 @@ void sph_filter_run(sph_sim *s, int type, size_t *n_fallback)
             ++fallback;
         }
         out[a] = m0 / a00;
+    }
     }
     for (a = 0; a < n; ++a)
         if (s->kind[a] == SPH_FLUID)

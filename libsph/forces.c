@@ -84,8 +84,6 @@ void sph_sim_update_pressure(sph_sim *s)
         const double r = s->rho[i];
         const double p = sph_eos_pressure(r, rho0, b);
         s->p[i] = p;
-        s->pr2[i] = p / (r * r);
-        s->vol[i] = s->mass[i] / r;
     }
 }
 
@@ -119,16 +117,20 @@ static void extrapolate_walls(sph_sim *s)
     const int kernel = s->cfg.kernel, floor_p = s->cfg.boundary_rho_floor;
     long a;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel num_threads(sph_list_team(s))
+#endif
+    {
+    int32_t *nbr = sph_list_buffer(s);
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 256)
 #endif
     for (a = 0; a < n; ++a) {
         size_t cnt, k;
-        const int32_t *nbr;
         double sw = 0.0, spw = 0.0, srx = 0.0, srz = 0.0, gx = 0.0, gz = -g, p, r;
         float *pk = s->pk + SPH_PK * a;
         if (s->kind[a] == SPH_FLUID)
             continue;
-        nbr = sph_neighbors_list(s->nb, (size_t)a, &cnt); /* fluid only */
+        cnt = sph_neighbors_get(s->nb, (size_t)a, nbr); /* fluid only */
         for (k = 0; k < cnt; ++k) {
             const int32_t f = nbr[k];
             const double dx = s->x[a] - s->x[f], dz = s->z[a] - s->z[f];
@@ -153,11 +155,10 @@ static void extrapolate_walls(sph_sim *s)
         r = density_near(p, s->rho[a], rho0, b_eos);
         s->rho[a] = r;
         s->p[a] = p;
-        s->pr2[a] = p / (r * r);
-        s->vol[a] = s->mass[a] / r;
         pk[4] = (float)r;
-        pk[6] = (float)s->pr2[a];
-        pk[7] = (float)s->vol[a];
+        pk[6] = (float)(p / (r * r));
+        pk[7] = (float)(s->mass[a] / r);
+    }
     }
 }
 
@@ -180,16 +181,14 @@ static void pressure_and_pack(sph_sim *s)
         float *p = pk + SPH_PK * i;
         const double r = s->rho[i], pr = sph_eos_pressure(r, rho0, b);
         s->p[i] = pr;
-        s->pr2[i] = pr / (r * r);
-        s->vol[i] = s->mass[i] / r;
         p[0] = (float)(s->x[i] - xc);
         p[1] = (float)(s->z[i] - zc);
         p[2] = (float)s->u[i];
         p[3] = (float)s->w[i];
         p[4] = (float)r;
         p[5] = (float)s->mass[i];
-        p[6] = (float)s->pr2[i];
-        p[7] = (float)s->vol[i];
+        p[6] = (float)(pr / (r * r));
+        p[7] = (float)(s->mass[i] / r);
         if (sps || ddt) {
             float *q = pq + SPH_PQ * i;
             q[0] = sps ? (float)s->txx[i] : 0.0f;
@@ -212,13 +211,6 @@ void sph_forces_pass(sph_sim *s)
     if (c->boundary == SPH_BOUNDARY_EXTRAPOLATED)
         extrapolate_walls(s);
     pass_table()[idx](s, &pairs, &ntrue);
-    if (c->sps) {
-        /* the stresses just computed are used by the next pass */
-        double *t;
-        t = s->txx; s->txx = s->ntxx; s->ntxx = t;
-        t = s->txz; s->txz = s->ntxz; s->ntxz = t;
-        t = s->tzz; s->tzz = s->ntzz; s->ntzz = t;
-    }
     for (i = 0; i < s->n_active; ++i)
         nf += s->kind[i] == SPH_FLUID;
     s->pairs_per_step = pairs;

@@ -4,10 +4,10 @@
  * accumulators. A neighbour's packed row (SPH_PK floats) is read with two
  * 128-bit loads and eight rows are transposed into one vector per field, so a
  * neighbour costs two loads instead of a gather per field. The last partial
- * block is padded with a itself, whose terms all vanish (r = 0, u_ab = 0)
- * except the neighbour count, which is corrected at the end. Lanes are
- * summed in a fixed order at the end, so the result depends on the list
- * alone. */
+ * block is padded with a itself (the list buffer has 8 spare entries), whose
+ * terms all vanish (r = 0, u_ab = 0) except the neighbour count, which is
+ * corrected at the end. Lanes are summed in a fixed order at the end, so the
+ * result depends on the list alone. */
 {
     const __m256 vxa = _mm256_set1_ps(xa), vza = _mm256_set1_ps(za);
     const __m256 vua = _mm256_set1_ps(ua), vwa = _mm256_set1_ps(wa);
@@ -34,18 +34,12 @@
     __m256 sdiff = zero;
 #endif
     size_t k0;
+    for (k0 = 0; k0 < 8; ++k0)
+        nbr[cnt + k0] = (int32_t)a; /* the buffer has room for this padding */
     for (k0 = 0; k0 < cnt; k0 += 8) {
-        int32_t pad[8];
         const int32_t *idx = nbr + k0;
-        const int m = cnt - k0 < 8 ? (int)(cnt - k0) : 8;
         __m256 X, Z, U, W, R, M, P, V;
         (void)V;
-        if (m < 8) {
-            int j;
-            for (j = 0; j < 8; ++j)
-                pad[j] = j < m ? idx[j] : (int32_t)a;
-            idx = pad;
-        }
         {
             /* rows j and j + 4 share a register: [lo(j) | lo(j+4)], then a
              * 4x4 transpose in each 128-bit lane */

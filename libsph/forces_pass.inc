@@ -42,7 +42,9 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     const float *restrict pq = s->pq;
 #endif
 #if PASS_SPS
-    double *restrict ntxx = s->ntxx, *restrict ntxz = s->ntxz, *restrict ntzz = s->ntzz;
+    /* the pair loop reads the stresses from pq, so the new ones (for the
+     * next pass) overwrite the old in place */
+    double *restrict ntxx = s->txx, *restrict ntxz = s->txz, *restrict ntzz = s->tzz;
     const double smag = (s->cfg.cs * s->cfg.dx) * (s->cfg.cs * s->cfg.dx);
     const double blin = s->cfg.ci * s->cfg.dx * s->cfg.dx;
     const double *restrict rho = s->rho;
@@ -62,11 +64,16 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     (void)wk;
 
 #ifdef _OPENMP
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, ntrue)
+#pragma omp parallel num_threads(sph_list_team(s)) reduction(+ : pairs, ntrue)
+#endif
+    {
+    int32_t *restrict nbr = sph_list_buffer(s);
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 256)
 #endif
     for (a = 0; a < n; ++a) {
-        size_t cnt, k;
-        const int32_t *restrict nbr = sph_neighbors_list(s->nb, (size_t)a, &cnt);
+        size_t k;
+        const size_t cnt = sph_neighbors_get(s->nb, (size_t)a, nbr);
         const float *pa_ = pk + SPH_PK * a;
         const float xa = pa_[0], za = pa_[1], ua = pa_[2], wa = pa_[3], ra = pa_[4];
         float drho = 0.0f;
@@ -220,6 +227,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
             wx[a] = eps * cz;
 #endif
         }
+    }
     }
 #if PASS_SPS
     /* Eq. 10 with S from the SPH velocity gradient, stored as tau / rho^2

@@ -4,6 +4,9 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "sph/sph.h"
 
@@ -126,14 +129,12 @@ struct sph_sim {
     double *x0, *z0, *u0, *w0, *rho0;
     /* Rates of the last force evaluation. */
     double *dudt, *dwdt, *drhodt;
-    /* Per-particle terms computed before a force pass. */
-    double *pr2;  /* P / rho^2 */
-    double *vol;  /* m / rho */
+    /* Per-particle term of a force pass (the filter's scratch between). */
     double *vsig; /* max_b |h u_ab . r_ab / (r_ab^2 + 0.01 h^2)| (time step) */
-    /* SPS stress tau / rho^2 (xx, xz, zz) used by the next force pass, and
-     * the one the current pass computes (swapped after the pass). Only
-     * allocated with cfg.sps. */
-    double *txx, *txz, *tzz, *ntxx, *ntxz, *ntzz;
+    /* SPS stress tau / rho^2 (xx, xz, zz) for the next force pass, which
+     * overwrites it in place (it reads the copy in pq). Only allocated with
+     * cfg.sps. */
+    double *txx, *txz, *tzz;
     /* Single-precision copies of what the pair loop reads of a neighbour,
      * packed per particle so that one neighbour is one or two cache-line
      * reads: pk = x, z (relative to the domain centre), u, w, rho, m, P/rho^2,
@@ -149,6 +150,12 @@ struct sph_sim {
     size_t nretired;
 
     sph_neighbors *nb;
+    /* Per-thread buffers for decoded lists, nbuf_threads of nbuf_stride
+     * entries (the longest list and SPH_LIST_SPARE, which the AVX2 loop
+     * pads with), sized at each build. */
+    int32_t *nbuf;
+    size_t nbuf_stride, nbuf_cap;
+    int nbuf_threads;
     int need_rebuild;
     double disp_step; /* largest |u| dt of the last step, for the rebuild test */
 
@@ -185,14 +192,41 @@ struct sph_sim {
     char excl[SPH_MSG_LEN];
 };
 
+/* The team of a parallel loop over the lists: no more threads than list
+ * buffers (the count of threads may have grown since the last build). */
+static inline int sph_list_team(const sph_sim *s)
+{
+#ifdef _OPENMP
+    const int t = omp_get_max_threads();
+    return t < s->nbuf_threads ? t : s->nbuf_threads;
+#else
+    (void)s;
+    return 1;
+#endif
+}
+
+/* The calling thread's list buffer. */
+static inline int32_t *sph_list_buffer(const sph_sim *s)
+{
+#ifdef _OPENMP
+    return s->nbuf + (size_t)omp_get_thread_num() * s->nbuf_stride;
+#else
+    return s->nbuf;
+#endif
+}
+
 /* Re-sorts the particles by cell, drops excluded ones to the end and
  * rebuilds the neighbour lists from the current positions. */
 sph_status sph_sim_rebuild(sph_sim *sim);
 
+/* Lists of the first n_active particles at positions x, z (which must be
+ * sorted as the last sort left them) and their decoding buffers. */
+sph_status sph_sim_build_lists(sph_sim *s, const double *x, const double *z);
+
 /* Sets the skin of the lists built from now on (0 <= skin <= cfg.skin). */
 void sph_sim_set_list_skin(sph_sim *sim, double skin);
 
-/* Pressure and the per-particle terms of the force pass, from rho. */
+/* Pressure from rho (the equation of state). */
 void sph_sim_update_pressure(sph_sim *sim);
 
 /* One evaluation of the rates at the current state, the pressures of the

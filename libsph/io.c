@@ -391,9 +391,7 @@ static sph_status restore_lists(sph_sim *s, size_t n_active)
                         "checkpoint particle order does not match its cell lists "
                         "(particle %zu)", i);
     s->n_active = n_active;
-    st = sph_neighbors_build(s->nb, n_active, s->xref, s->zref, s->kind,
-                             SPH_NEIGHBORS_SOLID_FLUID);
-    return st ? sph_fail(s, st, "%s", sph_last_error()) : SPH_OK;
+    return sph_sim_build_lists(s, s->xref, s->zref);
 }
 
 static sph_status read_into(sph_sim *s, hid_t f, const char *path, char **meta)

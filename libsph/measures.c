@@ -122,6 +122,7 @@ sph_status sph_measure_force(sph_sim *s, int32_t handle, double xm, double zm, d
 {
     const uint8_t *member;
     double sx = 0.0, sz = 0.0, sm = 0.0;
+    int32_t *nbr;
     long b;
     if (!s || !fx || !fz || !moment)
         return sph_fail(NULL, SPH_EINVAL,
@@ -134,14 +135,14 @@ sph_status sph_measure_force(sph_sim *s, int32_t handle, double xm, double zm, d
     if (s->need_rebuild && s->n && sph_sim_rebuild(s))
         return sph_fail(NULL, SPH_ESTATE, "%s", sph_last_error());
     member = s->groups[handle].member;
+    nbr = s->nbuf; /* the first thread's list buffer */
     for (b = 0; b < (long)s->n_active; ++b) {
         size_t cnt, k;
-        const int32_t *nbr;
         double bx = 0.0, bz = 0.0;
         if (s->kind[b] == SPH_FLUID || (size_t)s->id[b] >= s->groups[handle].n_ids ||
             !member[s->id[b]])
             continue;
-        nbr = sph_neighbors_list(s->nb, (size_t)b, &cnt); /* fluid only */
+        cnt = sph_neighbors_get(s->nb, (size_t)b, nbr); /* fluid only */
         for (k = 0; k < cnt; ++k) {
             const int32_t a = nbr[k];
             const double dx = s->x[a] - s->x[b], dz = s->z[a] - s->z[b];

@@ -1,5 +1,12 @@
 /* Cell-linked-list neighbour search: counting sort by cell, then per-point
- * lists in compressed-row form built from three contiguous index ranges. */
+ * lists built from three contiguous index ranges, one per row of cells.
+ *
+ * A list is stored compactly: a neighbour is its offset within its row's
+ * range, in the narrowest unsigned width that holds every range (one byte
+ * at the usual 40-60 candidates of three cells), after a header of three
+ * counts of the same width. sph_neighbors_get turns it back into indices.
+ * Four-byte indices cost more memory than all the particle's state (a
+ * list holds about 43 entries); one-byte offsets cost about a quarter. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,12 +22,15 @@ struct sph_neighbors {
     size_t ncells;
     size_t *cell_start; /* ncells + 1 entries, into the sorted order */
     size_t *counts;     /* scratch for the counting sort, ncells + 2 */
-    int32_t *keys;      /* cell key of each point of the last sort */
+    int32_t *keys;      /* cell key of each point: of the last sort while it
+                           sorts, then of each sorted point at the last build */
     size_t key_cap;
-    size_t *offsets;    /* n + 1 entries of the last build */
+    size_t *offsets;    /* n + 1 byte offsets into code, of the last build */
     size_t off_cap;
-    int32_t *list;
-    size_t list_cap, total;
+    unsigned char *code; /* per point: three row counts, then row offsets */
+    size_t code_cap;
+    int width;           /* bytes per count and offset: 1, 2 or 4 */
+    size_t total, max_count;
 };
 
 sph_status sph_neighbors_create(sph_neighbors **out, double xmin, double zmin,
@@ -75,7 +85,7 @@ void sph_neighbors_free(sph_neighbors *nb)
     free(nb->counts);
     free(nb->keys);
     free(nb->offsets);
-    free(nb->list);
+    free(nb->code);
     free(nb);
 }
 
@@ -201,15 +211,27 @@ void sph_neighbors_row_range(const sph_neighbors *nb, long cz, long cx0, long cx
     *end = nb->cell_start[row + (size_t)cx1 + 1];
 }
 
-/* Visits the candidates of point i; stores them if out is not NULL.
- * Returns how many pass the radius (and mode) test. */
-static size_t scan_point(const sph_neighbors *nb, size_t i, const double *x,
-                         const double *z, const int32_t *kind, int mode,
-                         int32_t *out)
+/* Writes value v as the k-th unit of width w at p. */
+static void put_unit(unsigned char *p, int w, size_t k, size_t v)
+{
+    if (w == 1)
+        p[k] = (uint8_t)v;
+    else if (w == 2)
+        ((uint16_t *)(void *)p)[k] = (uint16_t)v;
+    else
+        ((uint32_t *)(void *)p)[k] = (uint32_t)v;
+}
+
+/* Visits the candidates of point i; encodes them at code if it is not NULL
+ * (and records the point's cell). Returns how many pass the radius (and
+ * mode) test. */
+static size_t scan_point(sph_neighbors *nb, size_t i, const double *x, const double *z,
+                         const int32_t *kind, int mode, unsigned char *code)
 {
     const double r2max = nb->radius * nb->radius;
     const double xi = x[i], zi = z[i];
     const int solid = mode == SPH_NEIGHBORS_SOLID_FLUID && kind[i] != SPH_FLUID;
+    const int w = nb->width;
     size_t cnt = 0;
     long cx, cz, dz;
     sph_neighbors_cell_of(nb, xi, zi, &cx, &cz);
@@ -217,8 +239,10 @@ static size_t scan_point(const sph_neighbors *nb, size_t i, const double *x,
         cx = nb->ncx - 1;
     if (cz >= nb->ncz)
         cz = nb->ncz - 1;
+    if (code) /* the first cell of the middle row's range */
+        nb->keys[i] = (int32_t)(cz * nb->ncx + (cx > 0 ? cx - 1 : 0));
     for (dz = -1; dz <= 1; ++dz) {
-        size_t j, b, e;
+        size_t j, b, e, row = 0;
         sph_neighbors_row_range(nb, cz + dz, cx - 1, cx + 1, &b, &e);
         for (j = b; j < e; ++j) {
             const double ddx = xi - x[j], ddz = zi - z[j];
@@ -226,12 +250,31 @@ static size_t scan_point(const sph_neighbors *nb, size_t i, const double *x,
                 continue;
             if (solid && kind[j] != SPH_FLUID)
                 continue;
-            if (out)
-                out[cnt] = (int32_t)j;
-            ++cnt;
+            if (code)
+                put_unit(code, w, 3 + cnt + row, j - b);
+            ++row;
         }
+        if (code)
+            put_unit(code, w, (size_t)(dz + 1), row);
+        cnt += row;
     }
     return cnt;
+}
+
+/* Bytes per unit that hold every row range of three cells (and so every
+ * offset in it and every count). */
+static int unit_width(const sph_neighbors *nb)
+{
+    size_t longest = 0;
+    long cz, cx;
+    for (cz = 0; cz < nb->ncz; ++cz)
+        for (cx = 0; cx < nb->ncx; ++cx) {
+            size_t b, e;
+            sph_neighbors_row_range(nb, cz, cx - 1, cx + 1, &b, &e);
+            if (e - b > longest)
+                longest = e - b;
+        }
+    return longest <= UINT8_MAX ? 1 : longest <= UINT16_MAX ? 2 : 4;
 }
 
 sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
@@ -240,7 +283,7 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
     if (!nb || !x || !z)
         return sph_fail(NULL, SPH_EINVAL, "sph_neighbors_build: nb, x, z must not be NULL");
     long i;
-    size_t k;
+    size_t k, most = 0;
     if (mode != SPH_NEIGHBORS_ALL && mode != SPH_NEIGHBORS_SOLID_FLUID)
         return sph_fail(NULL, SPH_EINVAL, "neighbour mode %d is not an sph_neighbors_mode",
                         mode);
@@ -250,34 +293,104 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
         return sph_fail(NULL, SPH_ESTATE,
                         "%zu points to list but only %zu were sorted inside the grid", n,
                         (size_t)nb->cell_start[nb->ncells]);
-    if (!reserve((void **)&nb->offsets, &nb->off_cap, n + 1, sizeof *nb->offsets))
-        return sph_fail(NULL, SPH_ENOMEM, "out of memory for %zu list offsets", n + 1);
+    if (!reserve((void **)&nb->offsets, &nb->off_cap, n + 1, sizeof *nb->offsets) ||
+        !reserve((void **)&nb->keys, &nb->key_cap, n, sizeof *nb->keys))
+        return sph_fail(NULL, SPH_ENOMEM, "out of memory for the lists of %zu points", n);
+    nb->width = unit_width(nb);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static)
 #endif
     for (i = 0; i < (long)n; ++i)
         nb->offsets[i + 1] = scan_point(nb, (size_t)i, x, z, kind, mode, NULL);
     nb->offsets[0] = 0;
-    for (k = 0; k < n; ++k)
-        nb->offsets[k + 1] += nb->offsets[k];
-    nb->total = nb->offsets[n];
-    if (!reserve((void **)&nb->list, &nb->list_cap, nb->total, sizeof *nb->list))
+    nb->total = 0;
+    for (k = 0; k < n; ++k) {
+        const size_t c = nb->offsets[k + 1];
+        most = c > most ? c : most;
+        nb->total += c;
+        nb->offsets[k + 1] = nb->offsets[k] + (3 + c) * (size_t)nb->width;
+    }
+    nb->max_count = most;
+    if (!reserve((void **)&nb->code, &nb->code_cap, nb->offsets[n] + SPH_LIST_SPARE * 4, 1))
         return sph_fail(NULL, SPH_ENOMEM, "out of memory for %zu neighbour entries",
                         nb->total);
+    memset(nb->code + nb->offsets[n], 0, SPH_LIST_SPARE * 4);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static)
 #endif
     for (i = 0; i < (long)n; ++i)
-        scan_point(nb, (size_t)i, x, z, kind, mode, nb->list + nb->offsets[i]);
+        scan_point(nb, (size_t)i, x, z, kind, mode, nb->code + nb->offsets[i]);
     return SPH_OK;
 }
 
-const int32_t *sph_neighbors_list(const sph_neighbors *nb, size_t i, size_t *count)
+/* The three row ranges' counts are followed by the offsets, row by row.
+ * Eight at a time, which vectorises: the writes past a row's end are
+ * overwritten by the next row or land in the buffer's spare entries, and
+ * the reads past the last list land in the code array's spare bytes. */
+#if defined(__GNUC__) && !defined(__clang__)
+/* each block of eight in one go (the straight-line code below), rather
+ * than GCC's loop vectorisation over blocks, whose set-up costs more than
+ * the two blocks of a row */
+#define SPH_DECODER_ATTR __attribute__((optimize("no-tree-loop-vectorize")))
+#else
+#define SPH_DECODER_ATTR
+#endif
+#define SPH_DECODER(NAME, T)                                                      \
+    SPH_DECODER_ATTR static size_t NAME(const T *restrict c, const size_t *base, int32_t *restrict out) \
+    {                                                                             \
+        const T *restrict e = c + 3;                                              \
+        size_t cnt = 0, k;                                                        \
+        int r;                                                                    \
+        for (r = 0; r < 3; ++r) {                                                 \
+            const int32_t b = (int32_t)base[r];                                   \
+            const size_t m = c[r];                                                \
+            for (k = 0; k < m; k += 8) {                                          \
+                int32_t *restrict o = out + cnt + k;                              \
+                const T *restrict q = e + k;                                      \
+                o[0] = b + (int32_t)q[0];                                         \
+                o[1] = b + (int32_t)q[1];                                         \
+                o[2] = b + (int32_t)q[2];                                         \
+                o[3] = b + (int32_t)q[3];                                         \
+                o[4] = b + (int32_t)q[4];                                         \
+                o[5] = b + (int32_t)q[5];                                         \
+                o[6] = b + (int32_t)q[6];                                         \
+                o[7] = b + (int32_t)q[7];                                         \
+            }                                                                     \
+            e += m;                                                               \
+            cnt += m;                                                             \
+        }                                                                         \
+        return cnt;                                                               \
+    }
+SPH_DECODER(decode1, uint8_t)
+SPH_DECODER(decode2, uint16_t)
+SPH_DECODER(decode4, uint32_t)
+
+size_t sph_neighbors_get(const sph_neighbors *nb, size_t i, int32_t *out)
 {
-    if (!nb || !count)
-        return NULL;
-    *count = nb->offsets[i + 1] - nb->offsets[i];
-    return nb->list + nb->offsets[i];
+    if (!nb || !out)
+        return 0;
+    const unsigned char *p = nb->code + nb->offsets[i];
+    const long first = nb->keys[i], last = (long)nb->ncells;
+    size_t base[3];
+    int r;
+    for (r = 0; r < 3; ++r) {
+        /* a row outside the grid has no entries: any valid index will do */
+        long c = first + (r - 1) * nb->ncx;
+        c = c < 0 ? 0 : c > last ? last : c;
+        base[r] = nb->cell_start[c];
+    }
+    if (nb->width == 1)
+        return decode1(p, base, out);
+    if (nb->width == 2)
+        return decode2((const uint16_t *)(const void *)p, base, out);
+    return decode4((const uint32_t *)(const void *)p, base, out);
+}
+
+size_t sph_neighbors_max_count(const sph_neighbors *nb)
+{
+    if (!nb)
+        return 0;
+    return nb->max_count;
 }
 
 size_t sph_neighbors_total(const sph_neighbors *nb)

@@ -13,7 +13,7 @@
  * needs it is off, and it stays NULL). The first SPH_N_STATE hold state and
  * follow a re-sort (sph_sim_rebuild); the rest are work arrays. */
 #define SPH_N_STATE 15
-#define SPH_N_ARRAYS 34
+#define SPH_N_ARRAYS 29
 static int particle_arrays(sph_sim *s, void **a[SPH_N_ARRAYS], size_t size[SPH_N_ARRAYS])
 {
     const size_t d = sizeof(double), sps = s->cfg.sps ? d : 0;
@@ -23,14 +23,13 @@ static int particle_arrays(sph_sim *s, void **a[SPH_N_ARRAYS], size_t size[SPH_N
         (void **)&s->rho,  (void **)&s->p,    (void **)&s->mass, (void **)&s->x0,
         (void **)&s->z0,   (void **)&s->u0,   (void **)&s->w0,   (void **)&s->rho0,
         (void **)&s->txx,  (void **)&s->txz,  (void **)&s->tzz,
-        (void **)&s->dudt, (void **)&s->dwdt, (void **)&s->drhodt, (void **)&s->pr2,
-        (void **)&s->vol,  (void **)&s->vsig, (void **)&s->xref, (void **)&s->zref,
-        (void **)&s->ntxx, (void **)&s->ntxz, (void **)&s->ntzz, (void **)&s->ux,
-        (void **)&s->wx,   (void **)&s->pk,   (void **)&s->pq,
+        (void **)&s->dudt, (void **)&s->dwdt, (void **)&s->drhodt,
+        (void **)&s->vsig, (void **)&s->xref, (void **)&s->zref,
+        (void **)&s->ux,   (void **)&s->wx,   (void **)&s->pk,   (void **)&s->pq,
         (void **)&s->kind, (void **)&s->body, (void **)&s->id, (void **)&s->perm};
     const size_t sz[SPH_N_ARRAYS] = {
         d, d, d, d, d, d, d, d, d, d, d, d, sps, sps, sps,
-        d, d, d, d, d, d, d, d, sps, sps, sps, s->cfg.xsph ? d : 0, s->cfg.xsph ? d : 0,
+        d, d, d, d, d, d, s->cfg.xsph ? d : 0, s->cfg.xsph ? d : 0,
         SPH_PK * sizeof(float), s->cfg.sps || s->cfg.delta > 0.0 ? SPH_PQ * sizeof(float) : 0,
         i4, i4, i4, i4};
     int k;
@@ -132,6 +131,7 @@ void sph_sim_free(sph_sim *s)
     if (!s)
         return;
     free(s->block);
+    free(s->nbuf);
     while (s->nretired)
         free(s->retired[--s->nretired]);
     free(s->retired);
@@ -532,6 +532,34 @@ static double best_skin(const sph_sim *s)
     return sqrt(0.5 * REBUILD_COST * s->disp_step / s->h);
 }
 
+/* One buffer per thread for a decoded list, its stride a whole number of
+ * cache lines so that threads do not share one. */
+static sph_status list_buffers(sph_sim *s)
+{
+    const size_t line = 64 / sizeof(int32_t);
+    const size_t stride = (sph_neighbors_max_count(s->nb) + SPH_LIST_SPARE + line - 1) / line * line;
+    const int threads = sph_get_max_threads();
+    const size_t need = stride * (size_t)threads;
+    if (need > s->nbuf_cap) {
+        int32_t *p = realloc(s->nbuf, need * sizeof *p);
+        if (!p)
+            return sph_fail(s, SPH_ENOMEM, "out of memory for %d list buffers of %zu entries",
+                            threads, stride);
+        s->nbuf = p;
+        s->nbuf_cap = need;
+    }
+    s->nbuf_stride = stride;
+    s->nbuf_threads = threads;
+    return SPH_OK;
+}
+
+sph_status sph_sim_build_lists(sph_sim *s, const double *x, const double *z)
+{
+    const sph_status st = sph_neighbors_build(s->nb, s->n_active, x, z, s->kind,
+                                              SPH_NEIGHBORS_SOLID_FLUID);
+    return st ? sph_fail(s, st, "%s", sph_last_error()) : list_buffers(s);
+}
+
 sph_status sph_sim_rebuild(sph_sim *s)
 {
     void **arr[SPH_N_ARRAYS];
@@ -564,10 +592,9 @@ sph_status sph_sim_rebuild(sph_sim *s)
         }
     s->n_active = n_inside;
     sph_sim_set_list_skin(s, best_skin(s));
-    status = sph_neighbors_build(s->nb, s->n_active, s->x, s->z, s->kind,
-                                 SPH_NEIGHBORS_SOLID_FLUID);
+    status = sph_sim_build_lists(s, s->x, s->z);
     if (status)
-        return sph_fail(s, status, "%s", sph_last_error());
+        return status;
     memcpy(s->xref, s->x, s->n_active * sizeof *s->x);
     memcpy(s->zref, s->z, s->n_active * sizeof *s->z);
     s->need_rebuild = 0;

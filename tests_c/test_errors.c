@@ -309,8 +309,8 @@ Test(errors, null_arguments_are_refused)
     sph_damping_zone zone = {0.5, 0.9, 2.0, 0.1};
     sph_neighbors *nb = NULL;
     double v = 0.0, x = 0.1, z = 0.1;
-    int32_t perm[1], body = 0;
-    size_t cnt = 0, n_in = 0;
+    int32_t perm[1], body = 0, entry = 0;
+    size_t n_in = 0;
     long step = 0;
     cr_assert_eq(sph_sim_step(NULL), SPH_EINVAL);
     cr_assert(strstr(sph_last_error(), "sph_sim_step") != NULL, "%s", sph_last_error());
@@ -362,7 +362,8 @@ Test(errors, null_arguments_are_refused)
     cr_assert_eq(sph_neighbors_create(NULL, 0, 0, 1, 1, 0.1), SPH_EINVAL);
     cr_assert_eq(sph_neighbors_sort(NULL, 1, &x, &z, NULL, perm, &n_in), SPH_EINVAL);
     cr_assert_eq(sph_neighbors_build(NULL, 1, &x, &z, NULL, SPH_NEIGHBORS_ALL), SPH_EINVAL);
-    cr_assert(sph_neighbors_list(NULL, 0, &cnt) == NULL);
+    cr_assert(sph_neighbors_get(NULL, 0, &entry) == 0);
+    cr_assert(sph_neighbors_max_count(NULL) == 0);
     cr_assert_eq(sph_neighbors_total(NULL), 0);
     cr_assert(isnan(sph_neighbors_radius(NULL)) && isnan(sph_neighbors_cell_size(NULL)));
     sph_neighbors_free(NULL);
@@ -396,6 +397,6 @@ Test(errors, null_arguments_are_refused)
     sph_sim_free(sim);
     cr_assert(sph_neighbors_create(&nb, 0, 0, 1, 1, 0.1) == SPH_OK);
     cr_assert_eq(sph_neighbors_sort(nb, 1, NULL, &z, NULL, perm, &n_in), SPH_EINVAL);
-    cr_assert(sph_neighbors_list(nb, 0, NULL) == NULL);
+    cr_assert(sph_neighbors_get(nb, 0, NULL) == 0);
     sph_neighbors_free(nb);
 }

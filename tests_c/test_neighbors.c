@@ -15,7 +15,8 @@ static void check_against_brute_force(size_t n, double *x, double *z, int32_t *k
     double *sx = malloc(n * sizeof *sx), *sz = malloc(n * sizeof *sz);
     int32_t *sk = malloc(n * sizeof *sk);
     char *hit = calloc(n, 1);
-    size_t i, j, n_inside, total = 0, expected_inside = 0;
+    int32_t *list;
+    size_t i, j, n_inside, total = 0, expected_inside = 0, longest = 0;
     cr_assert(sph_neighbors_create(&nb, xmin, zmin, xmax, zmax, radius) == SPH_OK, "%s",
               sph_last_error());
     sph_neighbors_set_radius(nb, list_radius);
@@ -38,9 +39,13 @@ static void check_against_brute_force(size_t n, double *x, double *z, int32_t *k
                       "outside points sort last");
     cr_assert(sph_neighbors_build(nb, n_inside, sx, sz, sk, mode) == SPH_OK, "%s",
               sph_last_error());
+    list = malloc((sph_neighbors_max_count(nb) + SPH_LIST_SPARE) * sizeof *list);
     for (i = 0; i < n_inside; ++i) {
-        size_t cnt, k, brute = 0;
-        const int32_t *list = sph_neighbors_list(nb, i, &cnt);
+        size_t k, brute = 0;
+        const size_t cnt = sph_neighbors_get(nb, i, list);
+        cr_assert(cnt <= sph_neighbors_max_count(nb), "list of %zu: %zu entries, longest %zu",
+                  i, cnt, sph_neighbors_max_count(nb));
+        longest = cnt > longest ? cnt : longest;
         for (k = 0; k < cnt; ++k) {
             cr_assert(k == 0 || list[k] > list[k - 1], "list of %zu ascending", i);
             hit[list[k]] = 1;
@@ -59,7 +64,10 @@ static void check_against_brute_force(size_t n, double *x, double *z, int32_t *k
         total += cnt;
     }
     cr_assert(total == sph_neighbors_total(nb), "total entries");
+    cr_assert(longest == sph_neighbors_max_count(nb), "longest list %zu, reported %zu",
+              longest, sph_neighbors_max_count(nb));
     sph_neighbors_free(nb);
+    free(list);
     free(perm);
     free(sx);
     free(sz);
@@ -137,6 +145,8 @@ Test(neighbors, list_radius_below_the_cell_side)
                               SPH_NEIGHBORS_ALL);
 }
 
+/* One cell holding all 3000 points: offsets within a row of cells no
+ * longer fit one byte, and the lists are stored two bytes per entry. */
 Test(neighbors, single_cell_grid_and_bad_arguments)
 {
     static double x[NPTS], z[NPTS];

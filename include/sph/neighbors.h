@@ -49,9 +49,17 @@ sph_status sph_neighbors_sort(sph_neighbors *nb, size_t n, const double *x,
 sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
                                const double *z, const int32_t *kind, int mode);
 
-/* The list of point i and its length; valid until the next build. */
-const int32_t *sph_neighbors_list(const sph_neighbors *nb, size_t i,
-                                  size_t *count);
+/* Entries past a list's end that sph_neighbors_get may overwrite. */
+#define SPH_LIST_SPARE 8
+
+/* Writes the list of point i (of the last build) to out, which must hold
+ * sph_neighbors_max_count(nb) + SPH_LIST_SPARE entries, and returns its
+ * length. Lists are stored compactly (about one byte per entry) and decoded
+ * by this call. */
+size_t sph_neighbors_get(const sph_neighbors *nb, size_t i, int32_t *out);
+
+/* Length of the longest list of the last build. */
+size_t sph_neighbors_max_count(const sph_neighbors *nb);
 
 /* Total number of list entries of the last build. */
 size_t sph_neighbors_total(const sph_neighbors *nb);
