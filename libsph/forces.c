@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "internal.h"
+#include "neighbors_lists.h"
 
 typedef void (*pass_fn)(sph_sim *, double *, double *);
 
@@ -49,6 +50,34 @@ static inline float sph_hmax8(__m256 v)
     s = _mm_max_ps(s, _mm_movehl_ps(s, s));
     s = _mm_max_ss(s, _mm_shuffle_ps(s, s, 1));
     return _mm_cvtss_f32(s);
+}
+
+/* sph_neighbors_get for one-byte lists, eight entries per instruction
+ * group and inlined into the pass (the call and its set-up cost as much as
+ * the decoding). The reads past a row's end stay inside the list array's
+ * spare bytes, the writes inside the buffer's spare entries. */
+static inline size_t sph_lists_get_avx2(const sph_neighbors *nb, size_t i,
+                                        int32_t *restrict out)
+{
+    const uint8_t *c, *e;
+    size_t cnt = 0;
+    int r;
+    if (nb->width != 1)
+        return sph_neighbors_get(nb, i, out);
+    c = nb->code + nb->offsets[i];
+    e = c + 3;
+    for (r = 0; r < 3; ++r) {
+        const __m256i b = _mm256_set1_epi32((int32_t)nb->cell_start[sph_lists_row_cell(nb, i, r)]);
+        const size_t m = c[r];
+        size_t k;
+        for (k = 0; k < m; k += 8) {
+            const __m256i v = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(e + k)));
+            _mm256_storeu_si256((__m256i *)(void *)(out + cnt + k), _mm256_add_epi32(v, b));
+        }
+        e += m;
+        cnt += m;
+    }
+    return cnt;
 }
 
 #define PASS_AVX2 1

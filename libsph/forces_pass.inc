@@ -73,7 +73,11 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 #endif
     for (a = 0; a < n; ++a) {
         size_t k;
+#if PASS_AVX2
+        const size_t cnt = sph_lists_get_avx2(s->nb, (size_t)a, nbr);
+#else
         const size_t cnt = sph_neighbors_get(s->nb, (size_t)a, nbr);
+#endif
         const float *pa_ = pk + SPH_PK * a;
         const float xa = pa_[0], za = pa_[1], ua = pa_[2], wa = pa_[3], ra = pa_[4];
         float drho = 0.0f;

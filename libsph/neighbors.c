@@ -12,26 +12,10 @@
 #include <string.h>
 
 #include "internal.h"
+#include "neighbors_lists.h"
 
 #define SPH_MAX_CELLS 100000000L
 
-struct sph_neighbors {
-    double xmin, zmin, xmax, zmax;
-    double radius, cs; /* list radius and cell side (cs >= radius) */
-    long ncx, ncz;
-    size_t ncells;
-    size_t *cell_start; /* ncells + 1 entries, into the sorted order */
-    size_t *counts;     /* scratch for the counting sort, ncells + 2 */
-    int32_t *keys;      /* cell key of each point: of the last sort while it
-                           sorts, then of each sorted point at the last build */
-    size_t key_cap;
-    size_t *offsets;    /* n + 1 byte offsets into code, of the last build */
-    size_t off_cap;
-    unsigned char *code; /* per point: three row counts, then row offsets */
-    size_t code_cap;
-    int width;           /* bytes per count and offset: 1, 2 or 4 */
-    size_t total, max_count;
-};
 
 sph_status sph_neighbors_create(sph_neighbors **out, double xmin, double zmin,
                                 double xmax, double zmax, double radius)
@@ -370,15 +354,10 @@ size_t sph_neighbors_get(const sph_neighbors *nb, size_t i, int32_t *out)
     if (!nb || !out)
         return 0;
     const unsigned char *p = nb->code + nb->offsets[i];
-    const long first = nb->keys[i], last = (long)nb->ncells;
     size_t base[3];
     int r;
-    for (r = 0; r < 3; ++r) {
-        /* a row outside the grid has no entries: any valid index will do */
-        long c = first + (r - 1) * nb->ncx;
-        c = c < 0 ? 0 : c > last ? last : c;
-        base[r] = nb->cell_start[c];
-    }
+    for (r = 0; r < 3; ++r)
+        base[r] = nb->cell_start[sph_lists_row_cell(nb, i, r)];
     if (nb->width == 1)
         return decode1(p, base, out);
     if (nb->width == 2)
