@@ -183,6 +183,7 @@ struct sph_sim {
     size_t n_fluid0; /* fluid particles ever added */
     double max_mach;
     double max_drho;       /* largest |rho / rho0 - 1| of a fluid particle seen so far */
+    double mach_at[3], drho_at[3]; /* t, x, z where each was reached */
     double dt_limit;       /* cfl_max times the stability limit of the last step */
     long rebuilds;
     double mean_neighbors, pairs_per_step;

@@ -76,6 +76,34 @@ static int attr_read(hid_t loc, const char *name, hid_t type, void *value)
     return ok;
 }
 
+/* Three doubles as NAME_t, NAME_x, NAME_z. */
+static int attrs_write(hid_t loc, const char *name, const double v[3])
+{
+    const char *suffix[3] = {"t", "x", "z"};
+    char full[64];
+    int k;
+    for (k = 0; k < 3; ++k) {
+        snprintf(full, sizeof full, "%s_%s", name, suffix[k]);
+        if (!attr_write(loc, full, H5T_NATIVE_DOUBLE, &v[k]))
+            return 0;
+    }
+    return 1;
+}
+
+/* The three of attrs_write, left as they are where a file has none. */
+static int attrs_read(hid_t loc, const char *name, double v[3])
+{
+    const char *suffix[3] = {"t", "x", "z"};
+    char full[64];
+    int k;
+    for (k = 0; k < 3; ++k) {
+        snprintf(full, sizeof full, "%s_%s", name, suffix[k]);
+        if (H5Aexists(loc, full) > 0 && !attr_read(loc, full, H5T_NATIVE_DOUBLE, &v[k]))
+            return 0;
+    }
+    return 1;
+}
+
 static int attr_string(hid_t loc, const char *name, const char *value)
 {
     hid_t t = H5Tcopy(H5T_C_S1);
@@ -249,6 +277,8 @@ static int write_run_state(hid_t f, const sph_sim *s)
              attr_write(f, "dt_last", H5T_NATIVE_DOUBLE, &s->dt_last) &&
              attr_write(f, "max_mach", H5T_NATIVE_DOUBLE, &s->max_mach) &&
              attr_write(f, "max_drho", H5T_NATIVE_DOUBLE, &s->max_drho) &&
+             attrs_write(f, "max_mach_at", s->mach_at) &&
+             attrs_write(f, "max_drho_at", s->drho_at) &&
              attr_write(f, "dt_limit", H5T_NATIVE_DOUBLE, &s->dt_limit);
     if (!ok)
         return 0;
@@ -471,6 +501,9 @@ static sph_status read_into(sph_sim *s, hid_t f, const char *path, char **meta)
         return sph_fail(s, SPH_EIO, "%s: missing run-state attributes", path);
     if (n_active < 0 || (size_t)n_active > n)
         return sph_fail(s, SPH_EIO, "%s: n_active %ld out of range", path, n_active);
+    /* checkpoints of versions before the peaks' places have none: NaN */
+    if (!attrs_read(f, "max_mach_at", s->mach_at) || !attrs_read(f, "max_drho_at", s->drho_at))
+        return sph_fail(s, SPH_EIO, "%s: cannot read where the peaks were", path);
     /* checkpoints of versions before solids have no count: 0 */
     if (H5Aexists(f, "wall_returns") > 0 &&
         !attr_read(f, "wall_returns", H5T_NATIVE_LONG, &s->wall_returns))

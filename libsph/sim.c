@@ -122,6 +122,8 @@ sph_status sph_sim_create(sph_sim **out, const sph_config *cfg)
     }
     sph_sim_set_list_skin(s, cfg->skin);
     s->need_rebuild = 1;
+    s->mach_at[0] = s->mach_at[1] = s->mach_at[2] = NAN;
+    s->drho_at[0] = s->drho_at[1] = s->drho_at[2] = NAN;
     *out = s;
     return SPH_OK;
 }
@@ -445,6 +447,12 @@ void sph_sim_stats(const sph_sim *s, sph_stats *o)
     o->wall_returns = s->wall_returns;
     o->max_mach = s->max_mach;
     o->max_density_error = s->max_drho;
+    o->max_mach_t = s->mach_at[0];
+    o->max_mach_x = s->mach_at[1];
+    o->max_mach_z = s->mach_at[2];
+    o->max_density_error_t = s->drho_at[0];
+    o->max_density_error_x = s->drho_at[1];
+    o->max_density_error_z = s->drho_at[2];
     o->dt_limit = s->dt_limit;
     o->rebuilds = s->rebuilds;
     o->list_skin = s->list_skin;

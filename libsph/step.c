@@ -280,6 +280,26 @@ static void finish_bodies(sph_sim *s, double t)
     }
 }
 
+/* When and where a new largest speed squared (what 0) or density error
+ * (what 1) was reached: the first fluid particle that has it, so that a
+ * transient peak can be found afterwards. A serial sweep, only on a new
+ * peak. */
+static void record_peak(sph_sim *s, double peak, int what, double at[3])
+{
+    const double rho0 = s->cfg.rho0;
+    size_t i;
+    for (i = 0; i < s->n_active; ++i) {
+        const double v = what ? fabs(s->rho[i] / rho0 - 1.0)
+                              : s->u[i] * s->u[i] + s->w[i] * s->w[i];
+        if (s->kind[i] == SPH_FLUID && v == peak) {
+            at[0] = s->t;
+            at[1] = s->x[i];
+            at[2] = s->z[i];
+            return;
+        }
+    }
+}
+
 static void update_speed_stats(sph_sim *s, double dt)
 {
     const double rho0 = s->cfg.rho0;
@@ -300,10 +320,14 @@ static void update_speed_stats(sph_sim *s, double dt)
                 drho = d;
         }
     }
-    if (sqrt(fmax2) / s->c0 > s->max_mach)
+    if (sqrt(fmax2) / s->c0 > s->max_mach) {
         s->max_mach = sqrt(fmax2) / s->c0;
-    if (drho > s->max_drho)
+        record_peak(s, fmax2, 0, s->mach_at);
+    }
+    if (drho > s->max_drho) {
         s->max_drho = drho;
+        record_peak(s, drho, 1, s->drho_at);
+    }
     s->disp_step = sqrt(vmax2) * dt;
 }
 

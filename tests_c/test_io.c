@@ -46,6 +46,7 @@ static void assert_same(sph_sim *a, sph_sim *b)
 {
     sph_particles va, vb;
     sph_body_state sa, sb;
+    sph_stats ta, tb;
     sph_sim_particles(a, &va);
     sph_sim_particles(b, &vb);
     cr_assert(va.n == vb.n && va.n_active == vb.n_active, "sizes");
@@ -59,6 +60,12 @@ static void assert_same(sph_sim *a, sph_sim *b)
               sph_sim_time(b));
     cr_assert(sph_sim_body_state(a, 0, &sa) == SPH_OK && sph_sim_body_state(b, 0, &sb) ==
               SPH_OK && sa.dx == sb.dx && sa.vx == sb.vx, "paddle");
+    sph_sim_stats(a, &ta);
+    sph_sim_stats(b, &tb);
+    cr_assert(ta.max_mach == tb.max_mach && ta.max_mach_t == tb.max_mach_t &&
+              ta.max_mach_x == tb.max_mach_x && ta.max_density_error_z ==
+              tb.max_density_error_z, "peaks and their places: Mach %g at %g s, %g at %g s",
+              ta.max_mach, ta.max_mach_t, tb.max_mach, tb.max_mach_t);
 }
 
 Test(io, checkpoint_restart_is_bit_for_bit, .timeout = 60 * TEST_TIMEOUT_SCALE)

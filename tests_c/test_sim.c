@@ -142,6 +142,44 @@ Test(sim, views_share_memory_and_stats_add_up)
     sph_sim_free(sim);
 }
 
+/* The run's largest Mach number and density error say when and where they
+ * were reached: here one fluid particle thrown at 2 m/s in still water. */
+Test(sim, the_peaks_say_when_and_where)
+{
+    sph_config cfg = sph_config_default();
+    sph_sim *sim = still_tank(&cfg);
+    sph_particles v;
+    sph_stats s;
+    size_t i, fast = 0;
+    int32_t id;
+    cr_assert_not_null(sim, "%s", sph_last_error());
+    sph_sim_stats(sim, &s);
+    cr_assert(isnan(s.max_mach_t) && isnan(s.max_mach_x) && isnan(s.max_density_error_z),
+              "no peak before the first step");
+    sph_sim_particles(sim, &v);
+    for (i = 0; i < v.n; ++i)
+        if (v.kind[i] == SPH_FLUID && fabs(v.x[i] - 0.3) + fabs(v.z[i] - 0.1) <
+                                          fabs(v.x[fast] - 0.3) + fabs(v.z[fast] - 0.1))
+            fast = i;
+    v.u[fast] = 2.0;
+    id = v.id[fast];
+    cr_assert(sph_sim_run(sim, 1e9, 1, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    sph_sim_particles(sim, &v); /* the step may have re-sorted the store */
+    for (i = 0; i < v.n && v.id[i] != id; ++i)
+        ;
+    sph_sim_stats(sim, &s);
+    /* one step moves it 2 m/s dt, far less than the next particle's
+     * distance, and its neighbours do not reach its speed in one step */
+    cr_assert(s.max_mach_t == s.time, "at %g, the step ended at %g", s.max_mach_t, s.time);
+    cr_assert(s.max_mach_x == v.x[i] && s.max_mach_z == v.z[i],
+              "at (%g, %g), the particle is at (%g, %g)", s.max_mach_x, s.max_mach_z, v.x[i],
+              v.z[i]);
+    cr_assert(s.max_density_error_t == s.time && isfinite(s.max_density_error_x) &&
+              isfinite(s.max_density_error_z), "density error peak at %g (%g, %g)",
+              s.max_density_error_t, s.max_density_error_x, s.max_density_error_z);
+    sph_sim_free(sim);
+}
+
 /* The lists' skin adapts to the flow: thin for water nearly at rest, the
  * configured largest for a fast flow (sim.c, best_skin). */
 Test(sim, list_skin_follows_the_flow_speed)

@@ -43,6 +43,10 @@ def common_files(folder, max_excluded=0, max_mach=0.1):
         assert key in info, key
     assert info["excluded"] <= max_excluded * info["particles"]["fluid"]
     assert info["max_mach"] < max_mach  # weakly compressible regime
+    # the peak is placed inside the run: in time and in the domain
+    at, cfg = info["max_mach_at"], info["config"]
+    assert 0.0 < at["t_s"] <= info["time_s"]
+    assert cfg["xmin"] <= at["x_m"] <= cfg["xmax"] and cfg["zmin"] <= at["z_m"] <= cfg["zmax"]
     return info
 
 

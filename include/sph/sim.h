@@ -61,6 +61,10 @@ typedef struct sph_stats {
     long wall_returns;      /* fluid particles put back out of a solid (solids.h) */
     double max_mach;        /* largest |u| / c0 of a fluid particle seen so far */
     double max_density_error; /* largest |rho / rho0 - 1| of a fluid particle seen so far */
+    /* when [s] and where [m] the two were reached (the first such fluid
+     * particle in the store's order, at the end of its step); NaN before */
+    double max_mach_t, max_mach_x, max_mach_z;
+    double max_density_error_t, max_density_error_x, max_density_error_z;
     double dt_limit;        /* largest fixed dt the last step would have accepted [s] */
     long rebuilds;          /* neighbour-list builds */
     double mean_neighbors;  /* mean true neighbours (r < 2h) of a fluid particle, last force pass */

@@ -596,8 +596,9 @@ class Runner:
                                                   "t_filter", "t_damping"))
         if s["max_mach"] > MACH_LIMIT:
             warnings.warn(f"{self.label}: the flow reached Mach {s['max_mach']:.3f} (limit "
-                          f"{MACH_LIMIT}): density errors ~Ma^2 exceed 1%; raise coefsound",
-                          MachWarning, stacklevel=3)
+                          f"{MACH_LIMIT}) at t = {s['max_mach_t']:.3f} s, x = "
+                          f"{s['max_mach_x']:.3f} m, z = {s['max_mach_z']:.3f} m: density "
+                          "errors ~Ma^2 exceed 1%; raise coefsound", MachWarning, stacklevel=3)
         info = {
             "provenance": provenance(self.threads),
             "config": _in_force(sim.config), "scene": b.scene,
@@ -606,6 +607,8 @@ class Runner:
             "ns_per_particle_step": 1e9 * c_loop / max((steps - steps0) * s["n"], 1),
             "ns_per_particle_step_wall": segments[-1]["ns_per_particle_step_wall"],
             "max_mach": s["max_mach"], "max_density_error": s["max_density_error"],
+            "max_mach_at": _peak_place(s, "max_mach"),
+            "max_density_error_at": _peak_place(s, "max_density_error"),
             "speed_of_sound": dict(b.sound, c0_m_per_s=b.sound["coefsound"] * math.sqrt(
                 b.config["g"] * b.config["depth"])),
             "excluded": int(s["n_excluded"]),
@@ -626,6 +629,13 @@ class Runner:
         # a case adds its metrics to it; a run from the API has it as well
         output.write_json(os.path.join(self.out_dir, SUMMARY), info)
         return RunResult(self.out_dir, header, self.rows, info, sim)
+
+
+def _peak_place(stats, name):
+    """When and where a run's peak was reached, None before the first step
+    (JSON has no NaN)."""
+    t, x, z = (stats[f"{name}_{k}"] for k in "txz")
+    return None if math.isnan(t) else {"t_s": t, "x_m": x, "z_m": z}
 
 
 def _add_solids(sim, built):
