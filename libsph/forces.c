@@ -67,11 +67,13 @@ static inline size_t sph_lists_get_avx2(const sph_neighbors *nb, size_t i,
     c = nb->code + nb->offsets[i];
     e = c + 3;
     for (r = 0; r < 3; ++r) {
-        const __m256i b = _mm256_set1_epi32((int32_t)nb->cell_start[sph_lists_row_cell(nb, i, r)]);
+        const size_t first = nb->cell_start[sph_lists_row_cell(nb, i, r)];
+        const __m256i b = _mm256_set1_epi32((int32_t)first);
         const size_t m = c[r];
         size_t k;
         for (k = 0; k < m; k += 8) {
-            const __m256i v = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(e + k)));
+            const __m128i e8 = _mm_loadl_epi64((const __m128i *)(const void *)(e + k));
+            const __m256i v = _mm256_cvtepu8_epi32(e8);
             _mm256_storeu_si256((__m256i *)(void *)(out + cnt + k), _mm256_add_epi32(v, b));
         }
         e += m;

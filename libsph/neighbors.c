@@ -320,7 +320,8 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
 #define SPH_DECODER_ATTR
 #endif
 #define SPH_DECODER(NAME, T)                                                      \
-    SPH_DECODER_ATTR static size_t NAME(const T *restrict c, const size_t *base, int32_t *restrict out) \
+    SPH_DECODER_ATTR static size_t NAME(const T *restrict c, const size_t *base,     \
+                                        int32_t *restrict out)                    \
     {                                                                             \
         const T *restrict e = c + 3;                                              \
         size_t cnt = 0, k;                                                        \

@@ -545,7 +545,8 @@ static double best_skin(const sph_sim *s)
 static sph_status list_buffers(sph_sim *s)
 {
     const size_t line = 64 / sizeof(int32_t);
-    const size_t stride = (sph_neighbors_max_count(s->nb) + SPH_LIST_SPARE + line - 1) / line * line;
+    const size_t entries = sph_neighbors_max_count(s->nb) + SPH_LIST_SPARE;
+    const size_t stride = (entries + line - 1) / line * line;
     const int threads = sph_get_max_threads();
     const size_t need = stride * (size_t)threads;
     if (need > s->nbuf_cap) {
