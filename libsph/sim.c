@@ -550,10 +550,12 @@ static sph_status list_buffers(sph_sim *s)
     const int threads = sph_get_max_threads();
     const size_t need = stride * (size_t)threads;
     if (need > s->nbuf_cap) {
-        int32_t *p = realloc(s->nbuf, need * sizeof *p);
-        if (!p)
+        void *p = NULL;
+        /* aligned to a line too; the contents need not survive */
+        if (posix_memalign(&p, 64, need * sizeof *s->nbuf))
             return sph_fail(s, SPH_ENOMEM, "out of memory for %d list buffers of %zu entries",
                             threads, stride);
+        free(s->nbuf);
         s->nbuf = p;
         s->nbuf_cap = need;
     }
