@@ -135,7 +135,7 @@ sph_status sph_measure_force(sph_sim *s, int32_t handle, double xm, double zm, d
     if (s->need_rebuild && s->n && sph_sim_rebuild(s))
         return sph_fail(NULL, SPH_ESTATE, "%s", sph_last_error());
     member = s->groups[handle].member;
-    nbr = s->nbuf; /* the first thread's list buffer */
+    nbr = sph_list_buffer(s); /* serial: the first thread's */
     for (b = 0; b < (long)s->n_active; ++b) {
         size_t cnt, k;
         double bx = 0.0, bz = 0.0;
