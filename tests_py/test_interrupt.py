@@ -235,3 +235,20 @@ def test_a_checkpoint_copied_into_another_runs_folder_is_refused(tmp_path):
     assert "columns of another run" in err
     with open(os.path.join(other, "gauges.csv")) as fh:
         assert fh.read() == before
+
+
+def test_progress_lines_come_at_least_every_few_minutes(monkeypatch, capsys):
+    # a long run logged to a file prints every 10% of its simulated time;
+    # at 390 s on a slow spacing that is 15 minutes apart, so a line also
+    # comes once every_wall seconds have passed since the last one
+    from sphtank.runner import _Progress
+    p = _Progress(0.0, 100.0, "run", True)
+    p.update(0.01, 1)  # the first line
+    p.update(0.02, 2)  # neither 10% nor 300 s later
+    assert len(capsys.readouterr().err.splitlines()) == 1
+    monkeypatch.setattr(_Progress, "every_wall", 0.0)
+    p = _Progress(0.0, 100.0, "run", True)
+    p.update(0.01, 1)
+    p.update(0.02, 2)
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 2 and lines[1].startswith("run: t = 0.020 / 100 s"), lines

@@ -114,7 +114,10 @@ class RunResult:
 
 
 class _Progress:
-    """tqdm on a terminal; otherwise a line every 10% of simulated time."""
+    """tqdm on a terminal; otherwise a line every 10% of simulated time, and
+    at least every `every_wall` seconds, so that a long run's log shows it alive."""
+
+    every_wall = 300.0
 
     def __init__(self, t0, t_end, label, enabled):
         self.t_end, self.label, self.enabled = t_end, label, enabled
@@ -122,6 +125,7 @@ class _Progress:
         self.t0 = t0
         self.next_line = t0
         self.start = wallclock.perf_counter()
+        self.next_wall = self.every_wall
         if enabled and sys.stderr.isatty():
             from tqdm import tqdm
             self.bar = tqdm(total=round(t_end, 6), initial=round(t0, 6), unit="s",
@@ -137,12 +141,14 @@ class _Progress:
         if self.bar is not None:
             self.bar.n = round(min(t, self.t_end), 6)
             self.bar.set_postfix_str(f"{rate:.0f} steps/s", refresh=True)
-        elif t >= self.next_line:
+        elif t >= self.next_line or wall >= self.next_wall:
             left = wall * (self.t_end - t) / (t - self.t0) if t > self.t0 else math.nan
             print(f"{self.label}: t = {t:.3f} / {self.t_end:g} s, {rate:.0f} steps/s, "
                   f"{_duration(wall)} so far, about {_duration(left)} to go",
                   file=sys.stderr, flush=True)
-            self.next_line += 0.1 * self.t_end
+            if t >= self.next_line:
+                self.next_line += 0.1 * self.t_end
+            self.next_wall = wall + self.every_wall
 
     def close(self):
         if self.bar is not None:
@@ -239,7 +245,8 @@ class Runner:
         Checkpoint interval in simulated time [s]; a checkpoint is always
         written at the end.
     progress : bool
-        Print progress (a bar on a terminal, a line every 10% otherwise).
+        Print progress (a bar on a terminal; otherwise a line every 10% of
+        the run and at least every 5 minutes).
     label : str
         The progress line's name.
     meta : dict, optional
