@@ -42,7 +42,7 @@ PIP    = $(VENV)/bin/pip
 # one pytest worker per core, one OpenMP thread each: the small cases of the
 # suite run 1.3x faster side by side than one after another on two threads;
 # worksteal, because plain load scheduling hands one worker all the cases
-PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist worksteal --durations=8
+PYTEST = OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist worksteal --durations=20
 PYDEPS = numpy scipy cffi vtk matplotlib tqdm distributed dask-jobqueue pytest hypothesis pytest-xdist mpmath setuptools wheel build
 DEB    = build-essential pkg-config libgsl-dev libhdf5-dev libcriterion-dev python3-venv
 

@@ -36,8 +36,9 @@ def settled(x):
 class SecondOrder(Case):
     name = "second_order"
     description = "first- vs second-order (Madsen) generation of a Stokes wave at Ursell 20"
-    # H/dx 2.5, 15 particles in the depth
-    coarse_dx = 0.02
+    # H/dx 2, 12 particles in the depth: dx 0.02 m (H/dx 2.5) measured the
+    # same (second harmonic -0.02% / +40%, beat 6.3x smaller) at twice the cost
+    coarse_dx = 0.025
     variants = ("order1", "order2")
     output_every = 1.0
     t_end = settled(GAUGES[-1]) + PERIODS * PERIOD

@@ -236,7 +236,7 @@ def test_second_order_generation_matches_stokes_without_a_free_harmonic(tmp_path
     # comparison with the sinusoidal paddle is the slow test below
     out, _ = run_case("second_order", tmp_path_factory, variants=["order2"])
     m = common_files(os.path.join(out, "order2"))["metrics"]
-    # Stokes' bound harmonic within 10% (measured -0.02% at H/dx 2.5)
+    # Stokes' bound harmonic within 10% (measured +0.37% at H/dx 2)
     assert abs(m["second_harmonic_error"]) < 0.10
     # a free harmonic beating with the bound one spreads a2 along the array:
     # measured 0.16 of Stokes' a2 with the correction, 1.00 without it; 0.5
@@ -256,7 +256,7 @@ def test_second_order_generation_suppresses_the_free_harmonic(tmp_path_factory):
     assert abs(top["order2_second_harmonic_error"]) < 0.10
     assert abs(top["order1_second_harmonic_error"]) > 0.2
     # the free harmonic's beat along half its length: at least 3x smaller
-    # with the correction (measured 6.3x: 1.00 against 0.16 of a2)
+    # with the correction (measured 6.1x: 1.00 against 0.16 of a2)
     assert top["spread_ratio_order1_over_order2"] >= 3.0
 
 
