@@ -52,18 +52,30 @@ static inline float sph_hmax8(__m256 v)
     return _mm_cvtss_f32(s);
 }
 
-/* sph_neighbors_get for one-byte lists, eight entries per instruction
- * group and inlined into the pass (the call and its set-up cost as much as
- * the decoding). The reads past a row's end stay inside the list array's
- * spare bytes, the writes inside the buffer's spare entries. */
+/* sph_neighbors_get for the AVX2 pass, which takes each neighbour j as its
+ * row offset SPH_PK j (a float index into pk; twice it is the byte offset
+ * of its row in pq), so that one zero-extending load of the entry addresses
+ * both rows without index arithmetic. One-byte lists are decoded eight
+ * entries per instruction group and inlined into the pass (the call and its
+ * set-up cost as much as the decoding). The reads past a row's end stay
+ * inside the list array's spare bytes, the writes inside the buffer's spare
+ * entries. */
+#if SPH_PK != 8 || SPH_PQ != 4
+#error "the AVX2 pass addresses SPH_PK = 8 and SPH_PQ = 4 float rows"
+#endif
 static inline size_t sph_lists_get_avx2(const sph_neighbors *nb, size_t i,
                                         int32_t *restrict out)
 {
     const uint8_t *c, *e;
     size_t cnt = 0;
     int r;
-    if (nb->width != 1)
-        return sph_neighbors_get(nb, i, out);
+    if (nb->width != 1) {
+        size_t k;
+        cnt = sph_neighbors_get(nb, i, out);
+        for (k = 0; k < cnt; ++k)
+            out[k] = (int32_t)((uint32_t)out[k] * SPH_PK);
+        return cnt;
+    }
     c = nb->code + nb->offsets[i];
     e = c + 3;
     for (r = 0; r < 3; ++r) {
@@ -73,8 +85,8 @@ static inline size_t sph_lists_get_avx2(const sph_neighbors *nb, size_t i,
         size_t k;
         for (k = 0; k < m; k += 8) {
             const __m128i e8 = _mm_loadl_epi64((const __m128i *)(const void *)(e + k));
-            const __m256i v = _mm256_cvtepu8_epi32(e8);
-            _mm256_storeu_si256((__m256i *)(void *)(out + cnt + k), _mm256_add_epi32(v, b));
+            const __m256i v = _mm256_add_epi32(_mm256_cvtepu8_epi32(e8), b);
+            _mm256_storeu_si256((__m256i *)(void *)(out + cnt + k), _mm256_slli_epi32(v, 3));
         }
         e += m;
         cnt += m;
@@ -92,12 +104,14 @@ static const pass_fn passes_avx2[32] = PASS_TABLE(1);
 #endif
 
 /* SPH_SCALAR=1 in the environment forces the portable loop (the tests
- * compare the two). */
-static const pass_fn *pass_table(void)
+ * compare the two), and so do more particles than the AVX2 loop's 32-bit
+ * row offsets address. */
+static const pass_fn *pass_table(const sph_sim *s)
 {
 #if SPH_HAVE_AVX2
     const char *scalar = getenv("SPH_SCALAR");
-    if (!(scalar && *scalar == '1') && __builtin_cpu_supports("avx2") &&
+    if (!(scalar && *scalar == '1') && s->n_active <= UINT32_MAX / SPH_PK &&
+        __builtin_cpu_supports("avx2") &&
         __builtin_cpu_supports("fma"))
         return passes_avx2;
 #endif
@@ -241,7 +255,7 @@ void sph_forces_pass(sph_sim *s)
     pressure_and_pack(s);
     if (c->boundary == SPH_BOUNDARY_EXTRAPOLATED)
         extrapolate_walls(s);
-    pass_table()[idx](s, &pairs, &ntrue);
+    pass_table(s)[idx](s, &pairs, &ntrue);
     for (i = 0; i < s->n_active; ++i)
         nf += s->kind[i] == SPH_FLUID;
     s->pairs_per_step = pairs;

@@ -3,7 +3,8 @@
  * terms of the scalar loop (see there for the equations) and leaves the same
  * accumulators. A neighbour's packed row (SPH_PK floats) is read with two
  * 128-bit loads and eight rows are transposed into one vector per field, so a
- * neighbour costs two loads instead of a gather per field. The last partial
+ * neighbour costs two loads instead of a gather per field; its list entry is
+ * the row's offset (sph_lists_get_avx2 in forces.c). The last partial
  * block is padded with a itself (the list buffer has 8 spare entries), whose
  * terms all vanish (r = 0, u_ab = 0) except the neighbour count, which is
  * corrected at the end. Lanes are summed in a fixed order at the end, so the
@@ -35,7 +36,7 @@
 #endif
     size_t k0;
     for (k0 = 0; k0 < 8; ++k0)
-        nbr[cnt + k0] = (int32_t)a; /* the buffer has room for this padding */
+        nbr[cnt + k0] = (int32_t)(SPH_PK * a); /* the buffer has room for this padding */
     for (k0 = 0; k0 < cnt; k0 += 8) {
         const int32_t *idx = nbr + k0;
         __m256 X, Z, U, W, R, M, P, V;
@@ -45,8 +46,8 @@
              * 4x4 transpose in each 128-bit lane */
             __m256 r0, r1, r2, r3, t0, t1, t2, t3;
 #define SPH_ROW2(j, off)                                                              \
-    _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pk + SPH_PK * idx[j] + off)), \
-                         _mm_loadu_ps(pk + SPH_PK * idx[j + 4] + off), 1)
+    _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pk + (uint32_t)idx[j] + off)), \
+                         _mm_loadu_ps(pk + (uint32_t)idx[j + 4] + off), 1)
 #define SPH_T4(o0, o1, o2, o3)                     \
     t0 = _mm256_unpacklo_ps(r0, r1);               \
     t1 = _mm256_unpackhi_ps(r0, r1);               \
@@ -118,10 +119,12 @@
 #if PASS_SPS || PASS_DDT
                 {
                     __m256 TXX, TXZ, TZZ, FL;
-                    r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pq + SPH_PQ * idx[0])), _mm_loadu_ps(pq + SPH_PQ * idx[4]), 1);
-                    r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pq + SPH_PQ * idx[1])), _mm_loadu_ps(pq + SPH_PQ * idx[5]), 1);
-                    r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pq + SPH_PQ * idx[2])), _mm_loadu_ps(pq + SPH_PQ * idx[6]), 1);
-                    r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pq + SPH_PQ * idx[3])), _mm_loadu_ps(pq + SPH_PQ * idx[7]), 1);
+#define SPH_QROW(j) _mm_loadu_ps((const float *)(const void *)((const char *)pq + 2 * (size_t)(uint32_t)idx[j]))
+                    r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(0)), SPH_QROW(4), 1);
+                    r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(1)), SPH_QROW(5), 1);
+                    r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(2)), SPH_QROW(6), 1);
+                    r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(3)), SPH_QROW(7), 1);
+#undef SPH_QROW
                     SPH_T4(TXX, TXZ, TZZ, FL);
                     (void)TXX; (void)TXZ; (void)TZZ; (void)FL;
 #if PASS_DDT

@@ -62,6 +62,11 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     double pairs = 0.0, ntrue = 0.0;
     long a;
     (void)wk;
+#if PASS_AVX2
+#define PASS_PKROW(k) (pk + (uint32_t)nbr[k]) /* the AVX2 lists hold row offsets */
+#else
+#define PASS_PKROW(k) (pk + SPH_PK * nbr[k])
+#endif
 
 #ifdef _OPENMP
 #pragma omp parallel num_threads(sph_list_team(s)) reduction(+ : pairs, ntrue)
@@ -87,7 +92,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
              * fluid particles only (extrapolated walls have their density
              * already) */
             for (k = 0; k < (dynamic ? cnt : 0); ++k) {
-                const float *pb = pk + SPH_PK * nbr[k];
+                const float *pb = PASS_PKROW(k);
                 const float dx = xa - pb[0], dz = za - pb[1];
                 const float q = sqrtf(dx * dx + dz * dz) * inv_h;
 #if PASS_CUBIC
@@ -254,3 +259,4 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     *pairs_out = pairs;
     *true_out = ntrue;
 }
+#undef PASS_PKROW

@@ -4,9 +4,13 @@
 #include <math.h>
 
 #include "helpers.h"
+#include "../libsph/internal.h"        /* the lists' width is internal */
+#include "../libsph/neighbors_lists.h"
 
-/* XSPH and density diffusion for the patches that follow (0: off). */
+/* XSPH and density diffusion for the patches that follow (0: off), and
+ * their lattice spacing in units of dx. */
 static int patch_xsph, patch_ddt;
+static double patch_spacing = 1.0;
 
 /* Fluid-only patch with random velocities and densities. */
 static sph_sim *random_patch(int kernel, int visc, int sps)
@@ -29,7 +33,7 @@ static sph_sim *random_patch(int kernel, int visc, int sps)
     cfg.xmax = 0.4;
     cfg.zmin = -0.1;
     cfg.zmax = 0.4;
-    buf_fluid(&b, 0.0, 0.0, 0.3, 0.25, cfg.dx);
+    buf_fluid(&b, 0.0, 0.0, 0.3, 0.25, patch_spacing * cfg.dx);
     u = malloc(b.n * sizeof *u);
     w = malloc(b.n * sizeof *w);
     rho = malloc(b.n * sizeof *rho);
@@ -178,7 +182,7 @@ Test(forces, sps_stress_dissipates_a_shear_flow)
 
 /* The AVX2 loop and the portable one (SPH_SCALAR=1) compute the same rates,
  * up to single-precision rounding of differently ordered sums. */
-Test(forces, avx2_and_portable_loops_agree)
+static void loops_agree(int width)
 {
     int kernel, visc, sps, extra;
     for (extra = 0; extra < 4; ++extra)  /* XSPH and density diffusion on and off */
@@ -194,6 +198,8 @@ Test(forces, avx2_and_portable_loops_agree)
                 double scale = 0.0, diff = 0.0, dscale = 0.0, ddiff = 0.0;
                 size_t i;
                 cr_assert(sph_forces_compute(a) == SPH_OK && sph_forces_compute(a) == SPH_OK);
+                cr_assert(a->nb->width == width, "lists of %d bytes, %d expected",
+                          a->nb->width, width);
                 setenv("SPH_SCALAR", "1", 1);
                 cr_assert(sph_forces_compute(b) == SPH_OK && sph_forces_compute(b) == SPH_OK);
                 unsetenv("SPH_SCALAR");
@@ -215,4 +221,19 @@ Test(forces, avx2_and_portable_loops_agree)
                 sph_sim_free(b);
             }
     patch_xsph = patch_ddt = 0;
+}
+
+Test(forces, avx2_and_portable_loops_agree)
+{
+    loops_agree(1);
+}
+
+/* A lattice 0.4 dx apart puts about 350 points in a row's three cells, so
+ * the lists take two bytes an entry, which the AVX2 loop decodes through
+ * sph_neighbors_get; the sums are then over about 300 neighbours. */
+Test(forces, avx2_and_portable_loops_agree_on_two_byte_lists)
+{
+    patch_spacing = 0.4;
+    loops_agree(2);
+    patch_spacing = 1.0;
 }
