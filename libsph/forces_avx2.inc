@@ -20,7 +20,7 @@
     const __m256 vtwo = _mm256_set1_ps(2.0f);
     const __m256 half = _mm256_set1_ps(0.5f), absmask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
     __m256 sax = zero, saz = zero, sdrho = zero, svs = zero;
-    __m256i snt = _mm256_setzero_si256();
+    unsigned snt = 0; /* neighbours within 2h, counted on the integer side */
     const __m256 vvisc = _mm256_set1_ps(visc);
 #if PASS_SPS
     const __m256 vsxa = _mm256_set1_ps(sxa), vsxza = _mm256_set1_ps(sxza), vsza = _mm256_set1_ps(sza);
@@ -115,7 +115,7 @@
                 }
 #endif
                 svs = _mm256_max_ps(svs, amu);
-                snt = _mm256_sub_epi32(snt, _mm256_castps_si256(on)); /* on is -1 in a lane */
+                snt += (unsigned)__builtin_popcount((unsigned)_mm256_movemask_ps(on));
 #if PASS_SPS || PASS_DDT
                 {
                     __m256 TXX, TXZ, TZZ, FL;
@@ -177,7 +177,7 @@
     az = sph_hsum8(saz);
     drho = sph_hsum8(sdrho);
     /* the padded lanes (r = 0) were counted */
-    nt = sph_hsum8(_mm256_cvtepi32_ps(snt)) - (float)((8 - cnt % 8) % 8);
+    nt = (float)(snt - (unsigned)((8 - cnt % 8) % 8));
     vs = sph_hmax8(svs);
 #if PASS_SPS
     gxx = sph_hsum8(sgxx);
