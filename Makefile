@@ -128,11 +128,18 @@ test-c: $(TEST_BIN) $(FLUME_BIN)
 	OMP_NUM_THREADS=1 $(TEST_BIN) --jobs 2
 	$(FLUME_BIN) 2000 50 1
 
-# one job: with two, Criterion's runner itself leaks a 48-byte block (seen
-# with the 57-test suite), which LeakSanitizer reports
+# one job per runner: with two, Criterion's runner itself leaks a 48-byte
+# block, which LeakSanitizer reports; so two runners side by side, one for
+# the longest test (the thread comparison, half the suite's time under ASan)
+# and one for the rest
+ASAN_RUN = OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  build-asan/tests_c/run_tests --jobs 1
+ASAN_LONG = sim/one_and_two_threads_give_identical_bits
 check-asan:
-	$(MAKE) BUILD=build-asan OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" build-asan/tests_c/run_tests
-	OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-asan/tests_c/run_tests --jobs 1
+	$(MAKE) -j2 BUILD=build-asan OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" build-asan/tests_c/run_tests
+	@$(ASAN_RUN) --filter '$(ASAN_LONG)' > build-asan/long.log 2>&1 & long=$$!; \
+	$(ASAN_RUN) --filter '!($(ASAN_LONG))'; rest=$$?; \
+	wait $$long; l=$$?; cat build-asan/long.log; test $$rest = 0 && test $$l = 0
 
 # its own build: the whole-run tests get 40 times their time limit (valgrind
 # runs them tens of times slower)
