@@ -33,6 +33,7 @@ def test_accuracy_study_quick():
       "--set"], ["| filter=none | ", "| defaults | "]),
     (["late_waves.py", "--dx", "0.05", "--length", "6", "--t-end", "8", "--late", "6"],
      ["| 1.50 | ", "| 3.00 | "]),
+    (["gauge_response.py", "--dx", "0.02", "--lengths", "40"], ["| 40 | "]),
 ])
 def test_numerics_scripts_run(args, expected):
     # the commands behind docs/numerics.md's tables
