@@ -65,9 +65,40 @@ def flume_scene(n):
 SCENES = {"dam_break": dam_break_scene, "flume": flume_scene}
 
 
+class _CallTimer:
+    """Times one libsph function as the Python package calls it, so that the
+    share of a step spent in Python (the feedback loop, the binding's
+    argument conversion) is what remains of the wall time."""
+
+    def __init__(self, module, name):
+        self.module, self.name, self.seconds = module, name, 0.0
+
+    def __enter__(self):
+        lib, name, timer = self.module.lib, self.name, self
+
+        class Timed:
+            def __getattr__(self, attr):
+                return getattr(lib, attr)
+
+        def call(*args):
+            t = time.perf_counter()
+            try:
+                return getattr(lib, name)(*args)
+            finally:
+                timer.seconds += time.perf_counter() - t
+
+        setattr(Timed, name, staticmethod(call))
+        self.lib, self.module.lib = lib, Timed()
+        return self
+
+    def __exit__(self, *exc):
+        self.module.lib = self.lib
+
+
 def measure(scene_name, n, threads, steps):
     """One measurement (run in a child process); returns a dict."""
     import sphtank as st
+    import sphtank.sim as simmod
     from sphtank.runner import Runner
     import tempfile
     base_rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
@@ -80,19 +111,17 @@ def measure(scene_name, n, threads, steps):
         nparticles = len(built.x)
         for _ in range(5):  # warm-up: first sort and list build
             sim.step()
-        s0, t0 = sim.stats(), time.perf_counter()
         feedback = bool(runner.ctl)
+        in_c = _CallTimer(simmod, "sph_sim_step_paddles")
+        s0, t0 = sim.stats(), time.perf_counter()
         if feedback:
-            for _ in range(steps):  # the absorbing paddle's Python loop
-                runner.feedback_step()
+            with in_c:
+                for _ in range(steps):  # the absorbing paddle's Python loop
+                    runner.feedback_step()
         else:
             sim.run(1e9, max_steps=steps)
         wall = time.perf_counter() - t0
         s1 = sim.stats()
-        # the same number of C steps without Python in between
-        t1 = time.perf_counter()
-        sim.run(1e9, max_steps=steps)
-        wall_c = time.perf_counter() - t1
         # gauges, timed separately
         t2 = time.perf_counter()
         for g in built.gauges:
@@ -107,8 +136,7 @@ def measure(scene_name, n, threads, steps):
     return {
         "scene": scene_name, "particles": nparticles, "threads": threads, "steps": steps,
         "ns_per_particle_step": 1e9 * wall / ps,
-        "ns_per_particle_step_c_only": 1e9 * wall_c / ps,
-        "python_loop_overhead": wall / wall_c - 1.0 if feedback else 0.0,
+        "python_share": 1.0 - in_c.seconds / wall if feedback else 0.0,
         "interactions_per_s": (s1["pairs_per_step"] * steps) / wall,
         "mean_neighbors": s1["mean_neighbors"],
         "list_entries_per_particle": s1["list_entries"],
@@ -144,9 +172,10 @@ def markdown(results, info):
             f"| {r['peak_rss_bytes_per_particle']:.0f} |")
     flume = [r for r in results if r["scene"] == "flume"]
     if flume:
-        lines += ["", "Python feedback loop overhead against the same C steps: " +
+        lines += ["", "Share of the flume's wall time spent in Python (the feedback loop and "
+                  "the binding, outside its one libsph call per step): " +
                   ", ".join(f"{r['particles']} particles / {r['threads']} thr: "
-                            f"{r['python_loop_overhead']:+.1%}" for r in flume)]
+                            f"{r['python_share']:.1%}" for r in flume)]
     return "\n".join(lines) + "\n"
 
 

@@ -1,6 +1,7 @@
 """The benchmark and the accuracy study run end to end at tiny sizes, so
 that their code cannot rot (timings are never asserted)."""
 import os
+import re
 import subprocess
 import sys
 
@@ -14,7 +15,9 @@ def test_bench_quick():
                         "--threads", "1"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "| dam_break | " in r.stdout and "| flume | " in r.stdout
-    assert "Python feedback loop overhead" in r.stdout
+    # the feedback loop's Python share is measured, and small beside a step
+    share = re.search(r"particles / 1 thr: ([0-9.]+)%", r.stdout)
+    assert share and 0.0 < float(share.group(1)) < 50.0, r.stdout
 
 
 def test_accuracy_study_quick():
