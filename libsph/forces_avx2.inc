@@ -119,7 +119,8 @@
 #if PASS_SPS || PASS_DDT
                 {
                     __m256 TXX, TXZ, TZZ, FL;
-#define SPH_QROW(j) _mm_loadu_ps((const float *)(const void *)((const char *)pq + 2 * (size_t)(uint32_t)idx[j]))
+#define SPH_QROW(j) \
+    _mm_loadu_ps((const float *)(const void *)((const char *)pq + 2 * (size_t)(uint32_t)idx[j]))
                     r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(0)), SPH_QROW(4), 1);
                     r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(1)), SPH_QROW(5), 1);
                     r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(SPH_QROW(2)), SPH_QROW(6), 1);
