@@ -66,29 +66,29 @@ SCENES = {"dam_break": dam_break_scene, "flume": flume_scene}
 
 
 class _CallTimer:
-    """Times one libsph function as the Python package calls it, so that the
-    share of a step spent in Python (the feedback loop, the binding's
-    argument conversion) is what remains of the wall time."""
+    """Stands in for the package's libsph handle and times one of its
+    functions, so that the share of a step spent in Python (the feedback
+    loop, the binding's argument conversion) is what remains of the wall
+    time."""
 
     def __init__(self, module, name):
         self.module, self.name, self.seconds = module, name, 0.0
 
-    def __enter__(self):
-        lib, name, timer = self.module.lib, self.name, self
+    def __getattr__(self, attr):
+        f = getattr(self.lib, attr)
+        if attr != self.name:
+            return f
 
-        class Timed:
-            def __getattr__(self, attr):
-                return getattr(lib, attr)
-
-        def call(*args):
+        def timed(*args):
             t = time.perf_counter()
             try:
-                return getattr(lib, name)(*args)
+                return f(*args)
             finally:
-                timer.seconds += time.perf_counter() - t
+                self.seconds += time.perf_counter() - t
+        return timed
 
-        setattr(Timed, name, staticmethod(call))
-        self.lib, self.module.lib = lib, Timed()
+    def __enter__(self):
+        self.lib, self.module.lib = self.module.lib, self
         return self
 
     def __exit__(self, *exc):

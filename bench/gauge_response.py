@@ -21,7 +21,7 @@ DEPTH = 0.45
 def response(dx, wavelength, amplitude):
     """(measured first-harmonic amplitude / a, the kernel's prediction)."""
     import sphtank as st
-    from sphtank.runner import Runner
+    from sphtank.runner import Runner, _smoothing
     k = 2.0 * math.pi / wavelength
     length = 4.0 * wavelength
     xs = np.linspace(0.0, length, int(length / (0.1 * dx)) + 1)
@@ -36,7 +36,7 @@ def response(dx, wavelength, amplitude):
         x = wavelength + 2.0 * wavelength * np.arange(400) / 400
         eta = np.array([r.sim.surface(v) for v in x]) - DEPTH
     a1 = 2.0 * abs(np.mean(eta * np.exp(-1j * k * x)))
-    h = built.config["dx"] * built.config["coefh"] * math.sqrt(2.0)
+    h = _smoothing(built)
     return a1 / amplitude, math.exp(-k * k * (5.0 / 18.0) * h * h / 2.0)
 
 
