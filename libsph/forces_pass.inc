@@ -134,7 +134,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 #include "forces_avx2.inc"
 #else
             for (k = 0; k < cnt; ++k) {
-                const float *pb = pk + SPH_PK * nbr[k];
+                const float *pb = PASS_PKROW(k);
                 const float dx = xa - pb[0], dz = za - pb[1];
                 const float r2 = dx * dx + dz * dz;
                 const float q = sqrtf(r2) * inv_h;
