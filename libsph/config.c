@@ -25,6 +25,7 @@ sph_config sph_config_default(void)
     c.delta = 0.0;
     c.filter = SPH_FILTER_MLS;
     c.filter_period = 30;
+    c.integrator = SPH_INTEGRATOR_PC;
     c.dt_mode = SPH_DT_CFL;
     c.dt = 5e-5;
     c.cfl = 0.15;
@@ -149,6 +150,9 @@ sph_status sph_config_check(const sph_config *c)
     REQUIRE(c->filter >= SPH_FILTER_NONE && c->filter <= SPH_FILTER_MLS,
             "filter %d is not an sph_filter_type (0 none, 1 Shepard, 2 MLS)", c->filter);
     REQUIRE(c->filter_period >= 1, "filter_period %d must be >= 1", c->filter_period);
+    REQUIRE(c->integrator == SPH_INTEGRATOR_PC || c->integrator == SPH_INTEGRATOR_VERLET,
+            "integrator %d is not an sph_integrator (0 predictor-corrector, 1 Verlet)",
+            c->integrator);
     REQUIRE(c->dt_mode == SPH_DT_FIXED || c->dt_mode == SPH_DT_CFL,
             "dt_mode %d is not an sph_dt_mode (0 fixed, 1 CFL)", c->dt_mode);
     REQUIRE(isfinite(c->xmin) && isfinite(c->xmax) && c->xmax > c->xmin,

@@ -61,6 +61,9 @@ sph_status sph_damping_get(const sph_sim *s, size_t i, sph_damping_zone *out)
 
 void sph_damping_run(sph_sim *s, double dt)
 {
+    /* Verlet's last change of u, w is damped too: the step after next
+     * starts from u - (that change), which must be damped like u */
+    const int verlet = s->cfg.integrator == SPH_INTEGRATOR_VERLET && s->verlet_ready;
     size_t k;
     for (k = 0; k < s->nzones; ++k) {
         const sph_damping_zone *zn = &s->zones[k];
@@ -77,6 +80,10 @@ void sph_damping_run(sph_sim *s, double dt)
             f = sph_damping_factor(zn, s->x[i], dt);
             s->u[i] *= f;
             s->w[i] *= f;
+            if (verlet) {
+                s->u0[i] *= f;
+                s->w0[i] *= f;
+            }
         }
     }
 }

@@ -125,8 +125,11 @@ struct sph_sim {
     double *x, *z, *u, *w, *rho, *p, *mass;
     int32_t *kind, *body, *id;
 
-    /* State at the start of the step (predictor-corrector). */
+    /* Positions at the start of the step; with the predictor-corrector
+     * also u, w, rho there; with Verlet, u0, w0, rho0 hold the last step's
+     * change of u, w, rho (valid when verlet_ready). */
     double *x0, *z0, *u0, *w0, *rho0;
+    int verlet_ready;
     /* Rates of the last force evaluation. */
     double *dudt, *dwdt, *drhodt;
     /* Per-particle term of a force pass (the filter's scratch between). */

@@ -366,6 +366,7 @@ sph_status sph_sim_add_particles(sph_sim *s, size_t n, const double *x,
     }
     s->n = base + n;
     s->need_rebuild = 1;
+    s->verlet_ready = 0; /* the new particles have no last change: an Euler step next */
     return SPH_OK;
 }
 

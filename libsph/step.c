@@ -1,5 +1,6 @@
-/* Predictor-corrector time stepping (Monaghan 1989), body kinematics and
- * the exclusion of particles that leave the domain or stop being finite. */
+/* Time stepping (the predictor-corrector of Monaghan 1989, or Verlet), body
+ * kinematics and the exclusion of particles that leave the domain or stop
+ * being finite. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +10,13 @@
 
 
 #define DT_TOLERANCE 1.05 /* see the fixed-dt check in begin_step */
+/* Robert-Asselin coefficient of the Verlet step (see verlet_fluid) */
+#define VERLET_ASSELIN 0.05
+
+/* How a stage sets the densities: phi0 + dt F (predictor-corrector), or
+ * phi - (last change) + span F (Verlet) or phi + dt F (Verlet's first
+ * step), the change kept in the *0 arrays. */
+enum stage_kind { STAGE_PC, STAGE_VERLET, STAGE_EULER };
 
 /* Ramp r(t) = (1 - cos(pi t / T)) / 2 on [0, T] and its derivative. */
 static void ramp(double t, double duration, double *r, double *dr)
@@ -181,13 +189,15 @@ static size_t active_fluid(const sph_sim *s)
 }
 
 /* Advances boundary densities and body particles to the stage at t. */
-static void stage_solids(sph_sim *s, double dt_rho, double t, const double *drho)
+static void stage_solids(sph_sim *s, double dt_rho, double t, enum stage_kind how)
 {
     sph_stage_body *sb = s->stage;
     const double rho0 = s->cfg.rho0;
     const int floor_rho = s->cfg.boundary_rho_floor;
     /* extrapolated walls get their density from the fluid in each force pass */
     const int dynamic = s->cfg.boundary == SPH_BOUNDARY_DYNAMIC;
+    const double keep = how == STAGE_VERLET ? 1.0 : 0.0;
+    const double ra = how == STAGE_VERLET ? VERLET_ASSELIN : 0.0;
     long i;
     bodies_at(s, t, sb);
 #ifdef _OPENMP
@@ -198,8 +208,12 @@ static void stage_solids(sph_sim *s, double dt_rho, double t, const double *drho
         if (s->kind[i] == SPH_FLUID)
             continue;
         if (dynamic) {
-            r = s->rho0[i] + dt_rho * drho[i];
-            s->rho[i] = floor_rho && r < rho0 ? rho0 : r;
+            r = how == STAGE_PC ? s->rho0[i] + dt_rho * s->drhodt[i]
+                                 : s->rho[i] - keep * s->rho0[i] + dt_rho * s->drhodt[i];
+            r = floor_rho && r < rho0 ? rho0 : r;
+            if (how != STAGE_PC) /* the change kept, as in verlet_fluid */
+                s->rho0[i] = r - s->rho[i] - ra * (r - s->rho[i] - s->rho0[i]);
+            s->rho[i] = r;
         }
         if (s->kind[i] == SPH_MOVING)
             move_body_particle(&sb[s->body[i]], s->x0[i], s->z0[i], &s->x[i], &s->z[i],
@@ -260,6 +274,70 @@ static void stage_fluid(sph_sim *s, double dt, double dtu, double t, int count)
     }
     if (count)
         s->wall_returns += returns;
+}
+
+/* Verlet's fluid update, in place of the paper's predictor-corrector:
+ * u^(n+1) = u^(n-1) + span F^n with span = dt^(n-1) + dt^n (the leapfrog),
+ * written as u^n - (last change) + span F^n so that what is done to u^n
+ * between steps (damping, put-backs, writes) is kept; the first step is
+ * forward Euler (span = dt). Positions x^(n+1) = x^n + dt u^n + dt^2/2 F^n
+ * (plus XSPH). The leapfrog's second solution, which flips sign every step,
+ * grows from the viscous terms and blew still water up; the Robert-Asselin
+ * filter (Asselin 1972) damps it: u^n becomes u^n + nu (u^(n+1) - 2 u^n +
+ * u^(n-1)), so the change kept is the new one less nu times its difference
+ * from the last. A wave of frequency omega loses about nu (omega dt)^2 / 2
+ * of its amplitude per step to it, 0.03% per period for 1.2 s waves at
+ * a CFL step of 3.8e-4 s (docs/numerics.md section 18). Periodic Euler
+ * steps, the other cure, let still water's kinetic energy grow 50-fold in
+ * 60 s. */
+static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how)
+{
+    const int xsph = s->cfg.xsph;
+    const double keep = how == STAGE_VERLET ? 1.0 : 0.0;
+    const double ra = how == STAGE_VERLET ? VERLET_ASSELIN : 0.0;
+    const int32_t *restrict kind = s->kind;
+    const double *restrict x0 = s->x0, *restrict z0 = s->z0;
+    const double *restrict dudt = s->dudt, *restrict dwdt = s->dwdt;
+    const double *restrict drhodt = s->drhodt, *restrict ux = s->ux, *restrict wx = s->wx;
+    double *restrict du = s->u0, *restrict dw = s->w0, *restrict drho = s->rho0;
+    double *restrict x = s->x, *restrict z = s->z, *restrict u = s->u, *restrict w = s->w;
+    double *restrict rho = s->rho;
+    const sph_solid *sol = s->solids;
+    const size_t nsol = s->nsolids;
+    long i, returns = 0;
+    sph_solids_follow(s, s->t + dt);
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(+ : returns)
+#endif
+    for (i = 0; i < (long)s->n_active; ++i) {
+        double vx, vz, un, wn, rn;
+        if (kind[i] != SPH_FLUID)
+            continue;
+        vx = u[i] + 0.5 * dt * dudt[i];
+        vz = w[i] + 0.5 * dt * dwdt[i];
+        if (xsph) {
+            vx += ux[i];
+            vz += wx[i];
+        }
+        un = u[i] - keep * du[i] + span * dudt[i];
+        wn = w[i] - keep * dw[i] + span * dwdt[i];
+        rn = rho[i] - keep * drho[i] + span * drhodt[i];
+        du[i] = un - u[i] - ra * (un - u[i] - du[i]);
+        dw[i] = wn - w[i] - ra * (wn - w[i] - dw[i]);
+        drho[i] = rn - rho[i] - ra * (rn - rho[i] - drho[i]);
+        x[i] = x0[i] + dt * vx;
+        z[i] = z0[i] + dt * vz;
+        u[i] = un;
+        w[i] = wn;
+        rho[i] = rn;
+        /* a particle put back restarts its chain from its new velocity */
+        if (nsol && sph_solids_near(sol, nsol, x[i], z[i]) &&
+            sph_solids_put_back(s, x0[i], z0[i], &x[i], &z[i], &u[i], &w[i])) {
+            du[i] = dw[i] = 0.0;
+            ++returns;
+        }
+    }
+    s->wall_returns += returns;
 }
 
 static void finish_bodies(sph_sim *s, double t)
@@ -398,38 +476,12 @@ sph_status sph_sim_check_dt(sph_sim *s)
     return begin_step(s, &dt);
 }
 
-sph_status sph_sim_step(sph_sim *s)
+/* What follows the fluid update in either scheme: damping, sections, the
+ * clock, statistics, exclusions and the density filter. */
+static sph_status end_step(sph_sim *s, double dt)
 {
-    if (!s)
-        return sph_fail(NULL, SPH_EINVAL, "sph_sim_step: sim must not be NULL");
     sph_status st;
-    double dt = 0.0, t0, pairs;
-    st = begin_step(s, &dt);
-    if (st)
-        return st;
-    pairs = s->pairs_per_step;
-    s->started = 1;
-
-    /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
-    t0 = sph_wtime();
-    save_state(s);
-    stage_fluid(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 0);
-    stage_solids(s, 0.5 * dt, s->t + 0.5 * dt, s->drhodt);
-    s->t_integrate += sph_wtime() - t0;
-    st = exclude_bad(s, "after the predictor");
-    if (st)
-        return st;
-
-    /* corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt F(phi^(n+1/2)) */
-    t0 = sph_wtime();
-    sph_forces_pass(s);
-    s->pairs_per_step += pairs;
-    s->t_forces += sph_wtime() - t0;
-    t0 = sph_wtime();
-    stage_fluid(s, dt, 0.5 * dt, s->t + dt, 1);
-    stage_solids(s, dt, s->t + dt, s->drhodt);
-    finish_bodies(s, s->t + dt);
-    s->t_integrate += sph_wtime() - t0;
+    double t0;
     if (s->nzones) {
         t0 = sph_wtime();
         sph_damping_run(s, dt);
@@ -452,6 +504,61 @@ sph_status sph_sim_step(sph_sim *s)
     }
     sph_sim_update_pressure(s);
     return SPH_OK;
+}
+
+/* One force pass, at phi^n (begin_step's). */
+static sph_status verlet_step(sph_sim *s, double dt)
+{
+    const size_t n = s->n_active;
+    const int euler = !s->verlet_ready;
+    const enum stage_kind how = euler ? STAGE_EULER : STAGE_VERLET;
+    const double span = euler ? dt : s->dt_last + dt;
+    double t0 = sph_wtime();
+    memcpy(s->x0, s->x, n * sizeof *s->x);
+    memcpy(s->z0, s->z, n * sizeof *s->z);
+    verlet_fluid(s, dt, span, how);
+    stage_solids(s, span, s->t + dt, how);
+    finish_bodies(s, s->t + dt);
+    s->verlet_ready = 1;
+    s->t_integrate += sph_wtime() - t0;
+    return end_step(s, dt);
+}
+
+sph_status sph_sim_step(sph_sim *s)
+{
+    if (!s)
+        return sph_fail(NULL, SPH_EINVAL, "sph_sim_step: sim must not be NULL");
+    sph_status st;
+    double dt = 0.0, t0, pairs;
+    st = begin_step(s, &dt);
+    if (st)
+        return st;
+    pairs = s->pairs_per_step;
+    s->started = 1;
+    if (s->cfg.integrator == SPH_INTEGRATOR_VERLET)
+        return verlet_step(s, dt);
+
+    /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
+    t0 = sph_wtime();
+    save_state(s);
+    stage_fluid(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 0);
+    stage_solids(s, 0.5 * dt, s->t + 0.5 * dt, STAGE_PC);
+    s->t_integrate += sph_wtime() - t0;
+    st = exclude_bad(s, "after the predictor");
+    if (st)
+        return st;
+
+    /* corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt F(phi^(n+1/2)) */
+    t0 = sph_wtime();
+    sph_forces_pass(s);
+    s->pairs_per_step += pairs;
+    s->t_forces += sph_wtime() - t0;
+    t0 = sph_wtime();
+    stage_fluid(s, dt, 0.5 * dt, s->t + dt, 1);
+    stage_solids(s, dt, s->t + dt, STAGE_PC);
+    finish_bodies(s, s->t + dt);
+    s->t_integrate += sph_wtime() - t0;
+    return end_step(s, dt);
 }
 
 sph_status sph_sim_step_paddles(sph_sim *s, size_t n, const int32_t *bodies,

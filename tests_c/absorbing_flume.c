@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include <sph/sph.h>
@@ -78,6 +79,7 @@ int main(int argc, char **argv)
     const long particles = argc > 1 ? atol(argv[1]) : 20000;
     const long steps = argc > 2 ? atol(argv[2]) : 200;
     const int threads = argc > 3 ? atoi(argv[3]) : 1;
+    const char *scheme = argc > 4 ? argv[4] : "pc";
     const double omega = 2.0 * 3.14159265358979323846 / PERIOD, g = 9.81;
     sph_config cfg = sph_config_default();
     sph_damping_zone zone = {0.7 * LENGTH, LENGTH, 2.0, 0.2};
@@ -87,10 +89,13 @@ int main(int argc, char **argv)
     int32_t paddle = 0;
     long i, j, nx, nz, step;
     int m, layers;
-    if (particles < 100 || steps < 1 || threads < 1) {
-        fprintf(stderr, "usage: absorbing_flume [particles >= 100 [steps >= 1 [threads >= 1]]]\n");
+    if (particles < 100 || steps < 1 || threads < 1 ||
+        (strcmp(scheme, "pc") != 0 && strcmp(scheme, "verlet") != 0)) {
+        fprintf(stderr, "usage: absorbing_flume [particles >= 100 [steps >= 1 [threads >= 1 "
+                        "[pc | verlet]]]]\n");
         return 2;
     }
+    cfg.integrator = strcmp(scheme, "verlet") == 0 ? SPH_INTEGRATOR_VERLET : SPH_INTEGRATOR_PC;
     sph_set_num_threads(threads);
     dx = sqrt(DEPTH * LENGTH / (double)particles);
     cfg.dx = dx;
@@ -146,10 +151,11 @@ int main(int argc, char **argv)
             return fail(sim, &b);
     }
     t1 = now();
-    printf("absorbing_flume: %zu particles, %ld steps on %d thread(s), t = %.4f s: "
-           "%.0f ns per particle-step; paddle at %.5f m, surface at the paddle %.5f m\n",
-           b.n, steps, threads, sph_sim_time(sim), 1e9 * (t1 - t0) / ((double)steps * b.n),
-           disp, z);
+    printf("absorbing_flume: %zu particles, %ld steps (%s) on %d thread(s), t = %.4f s: "
+           "%.0f ns per particle-step, %.1f wall s per simulated s; paddle at %.5f m, "
+           "surface at the paddle %.5f m\n",
+           b.n, steps, scheme, threads, sph_sim_time(sim),
+           1e9 * (t1 - t0) / ((double)steps * b.n), (t1 - t0) / (steps * dt), disp, z);
     {
         sph_stats st;
         double all;

@@ -9,7 +9,7 @@
 
 /* A tank with a piston paddle on the left, a damping zone and the full
  * paper physics, so that the checkpoint must carry every piece of state. */
-static sph_sim *paddle_tank(void)
+static sph_sim *paddle_tank(int integrator)
 {
     sph_config cfg = sph_config_default();
     test_buf b = {0};
@@ -22,6 +22,7 @@ static sph_sim *paddle_tank(void)
     cfg.depth = depth;
     cfg.dt_mode = SPH_DT_CFL;
     cfg.filter_period = 7;
+    cfg.integrator = integrator;
     cfg.xmin = -0.2;
     cfg.xmax = 1.0;
     cfg.zmin = -0.1;
@@ -68,11 +69,13 @@ static void assert_same(sph_sim *a, sph_sim *b)
               ta.max_mach, ta.max_mach_t, tb.max_mach, tb.max_mach_t);
 }
 
-Test(io, checkpoint_restart_is_bit_for_bit, .timeout = 60 * TEST_TIMEOUT_SCALE)
+/* 45 steps, a checkpoint, 52 more (across Verlet's Euler step at 80):
+ * the resumed run must end with the same bits */
+static void restart_is_bit_for_bit(int integrator)
 {
     char path[] = "/tmp/sph_test_ckpt_XXXXXX";
     char file[64];
-    sph_sim *run = paddle_tank(), *resumed = NULL;
+    sph_sim *run = paddle_tank(integrator), *resumed = NULL;
     char *meta = NULL;
     int fd = mkstemp(path);
     cr_assert(fd >= 0, "temp file");
@@ -97,10 +100,44 @@ Test(io, checkpoint_restart_is_bit_for_bit, .timeout = 60 * TEST_TIMEOUT_SCALE)
     sph_sim_free(resumed);
 }
 
+Test(io, checkpoint_restart_is_bit_for_bit, .timeout = 60 * TEST_TIMEOUT_SCALE)
+{
+    restart_is_bit_for_bit(SPH_INTEGRATOR_PC);
+}
+
+Test(io, verlet_checkpoint_restart_is_bit_for_bit, .timeout = 60 * TEST_TIMEOUT_SCALE)
+{
+    restart_is_bit_for_bit(SPH_INTEGRATOR_VERLET);
+}
+
+/* A checkpoint written before the integrator was a choice has no such
+ * attribute: it resumes with the predictor-corrector it was run with. */
+Test(io, checkpoint_without_integrator_resumes_predictor_corrector)
+{
+    const char *file = "/tmp/sph_test_ckpt_no_integrator.h5";
+    sph_sim *sim = paddle_tank(SPH_INTEGRATOR_PC), *resumed = NULL;
+    sph_config cfg;
+    hid_t f;
+    cr_assert(sph_sim_run(sim, 1e9, 3, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    cr_assert(sph_io_write_checkpoint(sim, file, NULL) == SPH_OK, "%s", sph_last_error());
+    f = H5Fopen(file, H5F_ACC_RDWR, H5P_DEFAULT);
+    cr_assert(f >= 0 && H5Adelete(f, "integrator") >= 0, "attribute removed");
+    H5Fclose(f);
+    cr_assert(sph_io_read_checkpoint(&resumed, file, NULL) == SPH_OK, "%s", sph_last_error());
+    sph_sim_config(resumed, &cfg);
+    cr_assert(cfg.integrator == SPH_INTEGRATOR_PC, "integrator %d", cfg.integrator);
+    cr_assert(sph_sim_run(resumed, 1e9, 2, NULL) == SPH_OK, "%s", sph_sim_last_error(resumed));
+    cr_assert(sph_sim_run(sim, 1e9, 2, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    assert_same(sim, resumed);
+    remove(file);
+    sph_sim_free(sim);
+    sph_sim_free(resumed);
+}
+
 Test(io, snapshot_layout_and_attributes)
 {
     const char *file = "/tmp/sph_test_snapshot.h5";
-    sph_sim *sim = paddle_tank();
+    sph_sim *sim = paddle_tank(SPH_INTEGRATOR_PC);
     sph_particles v;
     hid_t f, ds, sp, at;
     double t, dx;
@@ -139,7 +176,7 @@ Test(io, snapshot_layout_and_attributes)
 
 Test(io, unwritable_and_missing_files)
 {
-    sph_sim *sim = paddle_tank(), *bad = NULL;
+    sph_sim *sim = paddle_tank(SPH_INTEGRATOR_PC), *bad = NULL;
     cr_assert(sph_io_write_snapshot(sim, "/nonexistent_dir/x.h5", NULL) == SPH_EIO, "no dir");
     cr_assert(strstr(sph_last_error(), "/nonexistent_dir/x.h5.tmp") != NULL, "%s",
               sph_last_error());

@@ -14,23 +14,30 @@ static sph_sim *still_tank(sph_config *cfg)
     return make_tank(cfg, 71 * 0.014, 28 * 0.014, 0.6);
 }
 
-static void still_water(int boundary);
+static void still_water(int boundary, int integrator);
 
 Test(sim, still_water_stays_still_extrapolated_walls, .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
-    still_water(SPH_BOUNDARY_EXTRAPOLATED);
+    still_water(SPH_BOUNDARY_EXTRAPOLATED, SPH_INTEGRATOR_PC);
 }
 
 Test(sim, still_water_stays_still_dynamic_walls, .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
-    still_water(SPH_BOUNDARY_DYNAMIC);
+    still_water(SPH_BOUNDARY_DYNAMIC, SPH_INTEGRATOR_PC);
 }
 
-static void still_water(int boundary)
+Test(sim, still_water_stays_still_verlet, .timeout = 120 * TEST_TIMEOUT_SCALE)
+{
+    still_water(SPH_BOUNDARY_EXTRAPOLATED, SPH_INTEGRATOR_VERLET);
+    still_water(SPH_BOUNDARY_DYNAMIC, SPH_INTEGRATOR_VERLET);
+}
+
+static void still_water(int boundary, int integrator)
 {
     sph_config cfg = sph_config_default();
     sph_sim *sim;
     cfg.boundary = boundary;
+    cfg.integrator = integrator;
     sim = still_tank(&cfg);
     sph_stats stats;
     sph_particles v;
@@ -69,7 +76,7 @@ static void still_water(int boundary)
     sph_sim_free(sim);
 }
 
-static void run_with_threads(int threads, int boundary, sph_sim **out)
+static void run_with_threads(int threads, int boundary, int integrator, sph_sim **out)
 {
     sph_config cfg = sph_config_default();
     sph_sim *sim;
@@ -77,6 +84,7 @@ static void run_with_threads(int threads, int boundary, sph_sim **out)
     size_t i;
     omp_set_num_threads(threads);
     cfg.boundary = boundary;
+    cfg.integrator = integrator;
     sim = still_tank(&cfg);
     cr_assert_not_null(sim, "%s", sph_last_error());
     /* stir it so that every term (SPS, filter, rebuilds) is exercised */
@@ -88,14 +96,14 @@ static void run_with_threads(int threads, int boundary, sph_sim **out)
     *out = sim;
 }
 
-static void compare_threads(int boundary)
+static void compare_threads(int boundary, int integrator)
 {
     sph_sim *a, *b;
     sph_particles va, vb;
     double *fa[6], *fb[6];
     int k;
-    run_with_threads(1, boundary, &a);
-    run_with_threads(2, boundary, &b);
+    run_with_threads(1, boundary, integrator, &a);
+    run_with_threads(2, boundary, integrator, &b);
     cr_assert(sph_get_max_threads() == 2, "second run used 2 threads");
     sph_sim_particles(a, &va);
     sph_sim_particles(b, &vb);
@@ -112,8 +120,14 @@ static void compare_threads(int boundary)
 
 Test(sim, one_and_two_threads_give_identical_bits, .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
-    compare_threads(SPH_BOUNDARY_EXTRAPOLATED);
-    compare_threads(SPH_BOUNDARY_DYNAMIC);
+    compare_threads(SPH_BOUNDARY_EXTRAPOLATED, SPH_INTEGRATOR_PC);
+    compare_threads(SPH_BOUNDARY_DYNAMIC, SPH_INTEGRATOR_PC);
+}
+
+Test(sim, verlet_gives_identical_bits_on_one_and_two_threads,
+     .timeout = 120 * TEST_TIMEOUT_SCALE)
+{
+    compare_threads(SPH_BOUNDARY_EXTRAPOLATED, SPH_INTEGRATOR_VERLET);
 }
 
 Test(sim, views_share_memory_and_stats_add_up)

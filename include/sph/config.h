@@ -37,6 +37,19 @@ typedef enum sph_dt_mode {
     SPH_DT_CFL = 1    /* dt = cfl * stability limit, recomputed every step */
 } sph_dt_mode;
 
+typedef enum sph_integrator {
+    /* Monaghan's (1989) predictor-corrector, the paper's: two force passes
+     * per step */
+    SPH_INTEGRATOR_PC = 0,
+    /* Verlet: one force pass per step, u^(n+1) = u^(n-1) + 2 dt F^n and
+     * x^(n+1) = x^n + dt u^n + dt^2/2 F^n (Verlet 1967, as DualSPHysics
+     * offers it), with a Robert-Asselin filter in place of DualSPHysics'
+     * periodic Euler steps (libsph/step.c says why). It holds the last
+     * step's change of u, w and rho, so writes to those through the views
+     * between steps take effect as they do with the predictor-corrector. */
+    SPH_INTEGRATOR_VERLET = 1
+} sph_integrator;
+
 typedef struct sph_config {
     /* Resolution and kernel */
     double dx;     /* initial particle spacing dx = dz [m] */
@@ -71,7 +84,8 @@ typedef struct sph_config {
     int filter;        /* sph_filter_type */
     int filter_period; /* apply the filter every this many steps */
 
-    /* Time stepping (predictor-corrector, Monaghan 1989) */
+    /* Time stepping */
+    int integrator; /* sph_integrator */
     int dt_mode;    /* sph_dt_mode */
     double dt;      /* fixed time step [s] (SPH_DT_FIXED) */
     double cfl;     /* Courant coefficient of the variable step (SPH_DT_CFL) */

@@ -43,9 +43,11 @@ DEFAULT_PHYSICS = {
     "alpha": _C["alpha"], "nu": _C["nu"], "sps": bool(_C["sps"]), "xsph": bool(_C["xsph"]),
     "delta": _C["delta"], "filter": _C["filter"], "filter_period": _C["filter_period"],
     "dt": "cfl" if _C["dt_mode"] == "cfl" else _C["dt"], "cfl": _C["cfl"],
-    "coefsound": "auto", "boundary": _C["boundary"], "no_penetration": True,
+    "coefsound": "auto", "boundary": _C["boundary"], "integrator": _C["integrator"],
+    "no_penetration": True,
 }
-_CHOICES = {k: tuple(ENUMS[k]) for k in ("kernel", "viscosity", "filter", "boundary")}
+_CHOICES = {k: tuple(ENUMS[k]) for k in ("kernel", "viscosity", "filter", "boundary",
+                                          "integrator")}
 MIN_PARTICLES_DEPTH = 4
 #: Larger scenes are refused before any memory is taken (~340 B per particle).
 MAX_PARTICLES = 20_000_000
@@ -560,7 +562,9 @@ class Scene:
             "artificial"), alpha, nu, sps, xsph, delta, filter ("mls",
             "shepard", "none"), filter_period, dt ("cfl" or a fixed step [s]),
             cfl, coefsound ("auto" or a number), boundary ("extrapolated",
-            "dynamic"), no_penetration; DEFAULT_PHYSICS holds the defaults.
+            "dynamic"), integrator ("predictor_corrector", "verlet": one
+            force pass per step instead of two), no_penetration;
+            DEFAULT_PHYSICS holds the defaults.
 
         Returns
         -------
@@ -839,7 +843,7 @@ class Scene:
                "alpha": o["alpha"], "nu": o["nu"], "sps": bool(o["sps"]),
                "xsph": bool(o["xsph"]), "delta": o["delta"], "filter": o["filter"],
                "filter_period": int(o["filter_period"]), "cfl": o["cfl"],
-               "boundary": o["boundary"],
+               "boundary": o["boundary"], "integrator": o["integrator"],
                "xmin": xmin, "xmax": xmax, "zmin": zmin, "zmax": zmax}
         if o["dt"] == "cfl":
             cfg["dt_mode"] = "cfl"

@@ -23,6 +23,8 @@ ENUMS = {
     "dt_mode": {"fixed": lib.SPH_DT_FIXED, "cfl": lib.SPH_DT_CFL},
     "boundary": {"dynamic": lib.SPH_BOUNDARY_DYNAMIC,
                  "extrapolated": lib.SPH_BOUNDARY_EXTRAPOLATED},
+    "integrator": {"predictor_corrector": lib.SPH_INTEGRATOR_PC,
+                   "verlet": lib.SPH_INTEGRATOR_VERLET},
 }
 _MOTIONS = {"velocity": lib.SPH_MOTION_VELOCITY, "piston": lib.SPH_MOTION_PISTON,
             "flap": lib.SPH_MOTION_FLAP}
