@@ -38,6 +38,8 @@ STUDY_CASE = os.path.join(HERE, "study_case.py")
 OPTIONS = [  # one change at a time around the baseline
     ("h = 1.41 dx (coefh 1.0)", {"coefh": 1.0}),
     ("CFL 0.2", {"cfl": 0.2}),
+    ("Verlet", {"integrator": "verlet"}),
+    ("Verlet, CFL 0.2", {"integrator": "verlet", "cfl": 0.2}),
     ("δ-SPH 0.1", {"delta": 0.1}),
     ("cubic spline", {"kernel": "cubic"}),
     ("artificial viscosity 0.01", {"viscosity": "artificial", "alpha": 0.01, "sps": False}),
@@ -150,8 +152,12 @@ def main(argv=None):
                     help="H/dx values")
     ap.add_argument("--baseline", type=float, default=2.5, help="H/dx of the option runs")
     ap.add_argument("--add", action="store_true",
-                    help="run only the --resolutions given and merge them into "
-                         "accuracy_cost.json (replacing rows of the same label)")
+                    help="run only the --resolutions given (and the --options rows) and "
+                         "merge them into accuracy_cost.json (replacing rows of the same "
+                         "label)")
+    ap.add_argument("--options", nargs="*", metavar="LABEL",
+                    help="run only these option rows (labels as in OPTIONS) and merge "
+                         "them into accuracy_cost.json")
     ap.add_argument("--replot", action="store_true",
                     help="only redraw the table and plot from accuracy_cost.json")
     ap.add_argument("--runs", metavar="DIR",
@@ -171,16 +177,22 @@ def main(argv=None):
     res = [(f"H/dx {r:g}", "resolution", r, {}) for r in sorted(args.resolutions)]
     if args.quick:
         runs = [("quick", "resolution", HEIGHT / 0.05, {"quick": 1})]
-    elif args.add:
+    elif args.add or args.options is not None:
         with open(os.path.join(RESULTS, "accuracy_cost.json")) as fh:
             saved = json.load(fh)
         if saved.get("machine") != here:
             print(f"note: adding runs from {here['cpu']} to a study from "
                   f"{(saved.get('machine') or {}).get('cpu', 'an unrecorded machine')}",
                   file=sys.stderr)
-        labels = {r[0] for r in res}
+        runs = res if args.add else []
+        if args.options is not None:
+            known = dict(OPTIONS)
+            bad = [o for o in args.options if o not in known]
+            if bad:
+                ap.error(f"unknown option rows {bad}; rows are {', '.join(known)}")
+            runs += [(o, "option", args.baseline, known[o]) for o in args.options]
+        labels = {r[0] for r in runs}
         rows = [r for r in saved["rows"] if r["label"] not in labels]
-        runs = res
     else:
         # cheapest first, so that a study cut short still holds every option
         runs = [r for r in res if r[2] <= args.baseline]
@@ -211,7 +223,22 @@ def _slug(label):
     return "".join(c if c.isalnum() or c in ".-" else "_" for c in label)
 
 
+def ordered(rows):
+    """The study's own order (main's): resolutions up to the baseline, the
+    options as OPTIONS lists them, then the finer resolutions; so that rows
+    merged in later sit where a whole study would put them."""
+    names = [name for name, _ in OPTIONS]
+    base = next((r["H_over_dx"] for r in rows if r["group"] == "option"), 2.5)
+
+    def key(r):
+        if r["group"] == "resolution":
+            return (0 if r["H_over_dx"] <= base else 2, r["H_over_dx"])
+        return (1, names.index(r["label"]) if r["label"] in names else len(names))
+    return sorted(rows, key=key)
+
+
 def write(rows, machine):
+    rows = ordered(rows)
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, "accuracy_cost.json"), "w") as fh:
         json.dump({"machine": machine, "baseline": BASELINE, "rows": rows}, fh, indent=2,

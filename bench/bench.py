@@ -62,7 +62,13 @@ def flume_scene(n):
     return s
 
 
-SCENES = {"dam_break": dam_break_scene, "flume": flume_scene}
+def flume_verlet_scene(n):
+    """The flume with Verlet's one force pass per step instead of the
+    predictor-corrector's two."""
+    return flume_scene(n).physics(integrator="verlet")
+
+
+SCENES = {"dam_break": dam_break_scene, "flume": flume_scene, "flume_verlet": flume_verlet_scene}
 
 
 class _CallTimer:
@@ -170,11 +176,11 @@ def markdown(results, info):
             f"| {sh['neighbors']:.0%} | {sh['integrate']:.0%} | {sh['filter']:.0%} "
             f"| {sh['damping']:.0%} | {sh['gauges_and_python_loop']:.0%} "
             f"| {r['peak_rss_bytes_per_particle']:.0f} |")
-    flume = [r for r in results if r["scene"] == "flume"]
+    flume = [r for r in results if r["scene"].startswith("flume")]
     if flume:
         lines += ["", "Share of the flume's wall time spent in Python (the feedback loop and "
                   "the binding, outside its one libsph call per step): " +
-                  ", ".join(f"{r['particles']} particles / {r['threads']} thr: "
+                  ", ".join(f"{r['scene']} {r['particles']} particles / {r['threads']} thr: "
                             f"{r['python_share']:.1%}" for r in flume)]
     return "\n".join(lines) + "\n"
 

@@ -15,6 +15,7 @@ def test_bench_quick():
                         "--threads", "1"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "| dam_break | " in r.stdout and "| flume | " in r.stdout
+    assert "| flume_verlet | " in r.stdout
     # the feedback loop's Python share is measured, and small beside a step
     share = re.search(r"particles / 1 thr: ([0-9.]+)%", r.stdout)
     assert share and 0.0 < float(share.group(1)) < 50.0, r.stdout

@@ -104,6 +104,24 @@ def test_standing_wave_period(standing):
     assert -0.01 <= m["amplitude_decay_per_period"] < 0.02
 
 
+def test_verlet_keeps_the_standing_wave_and_the_dam_break(tmp_path_factory):
+    """Verlet's one force pass per step against the same references and
+    tolerances as the predictor-corrector's runs above."""
+    for name in ("standing_wave", "dam_break"):
+        out = str(tmp_path_factory.mktemp(f"{name}_verlet"))
+        load_case(name).configure(integrator="verlet").run(out, progress=False)
+        info = common_files(out)
+        assert info["config"]["integrator"] == "verlet"
+        m = info["metrics"]
+        if name == "standing_wave":
+            # the 3% target; measured -0.62% with either integrator
+            assert abs(m["period_error"]) < 0.03
+            assert m["first_crest_m"] == pytest.approx(m["theory_crest_m"], rel=0.1)
+            assert -0.01 <= m["amplitude_decay_per_period"] < 0.02
+        else:
+            assert m["front_error_max_T_le_3"] < 0.10  # the experiment's scatter
+
+
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
     return run_case("wave_flume", tmp_path_factory)

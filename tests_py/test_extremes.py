@@ -291,12 +291,15 @@ def mean_level(r, names, t0, t1):
 
 
 @slow
-def test_still_water_for_60_s():
+@pytest.mark.parametrize("integrator", ["predictor_corrector", "verlet"])
+def test_still_water_for_60_s(integrator):
     # 20 particles across the depth; 1 mm, a gauge's resolution. Measured
     # +0.11 mm (+1.7 mm while the filter still re-pressurised every surface
     # row, docs/numerics.md section 9); under 1 mm over 60 s at this
     # resolution only (dx = 0.02 m: +2.1 mm, from the rows the walls reach).
-    s = still_tank(dx=0.01)
+    # Verlet: +0.12 mm (with periodic Euler steps instead of its
+    # Robert-Asselin filter the kinetic energy grew 50-fold, section 18)
+    s = still_tank(dx=0.01, integrator=integrator)
     for x in (0.15, 0.3, 0.45):
         s.gauge(x)
     s.sampler("kinetic [J/m]", kinetic)
