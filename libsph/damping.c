@@ -63,7 +63,7 @@ void sph_damping_run(sph_sim *s, double dt)
 {
     /* Verlet's last change of u, w is damped too: the step after next
      * starts from u - (that change), which must be damped like u */
-    const int verlet = s->cfg.integrator == SPH_INTEGRATOR_VERLET && s->verlet_ready;
+    const int verlet = s->cfg.integrator == SPH_INTEGRATOR_VERLET;
     size_t k;
     for (k = 0; k < s->nzones; ++k) {
         const sph_damping_zone *zn = &s->zones[k];

@@ -3,8 +3,8 @@
  *                     sph_config field (same names), run counters
  *   /meta             caller text (char dataset)
  *   /particles/NAME   x z u w rho p mass (double), kind body id (int32)
- *   /state/NAME       checkpoints: xref zref [txx txz tzz] [du dw drho, Verlet's
- *                     last changes, with the attribute verlet_ready]
+ *   /state/NAME       checkpoints: xref zref [txx txz tzz] [du dw drho: Verlet's
+ *                     last changes]
  *   /bodies           checkpoints: nbodies x 16 doubles (see body_row)
  *   /damping          checkpoints: nzones x 4 doubles
  * Written to "<path>.tmp", then renamed. */
@@ -33,8 +33,8 @@ typedef struct field {
 static const field config_fields[] = {
     D(dx), D(coefh), I(kernel), D(rho0), D(g), D(depth), D(coefsound), I(viscosity),
     D(alpha), D(nu), I(sps), D(cs), D(ci), I(xsph), D(xsph_eps), D(delta), I(filter),
-    I(filter_period), I(integrator), I(dt_mode), D(dt), D(cfl), D(cfl_max), D(xmin), D(xmax), D(zmin),
-    D(zmax), D(skin), I(boundary), I(boundary_rho_floor),
+    I(filter_period), I(integrator), I(dt_mode), D(dt), D(cfl), D(cfl_max), D(xmin),
+    D(xmax), D(zmin), D(zmax), D(skin), I(boundary), I(boundary_rho_floor),
 };
 #undef D
 #undef I
@@ -277,6 +277,7 @@ static int write_run_state(hid_t f, const sph_sim *s)
              attr_write(f, "rebuilds", H5T_NATIVE_LONG, &s->rebuilds) &&
              attr_write(f, "need_rebuild", H5T_NATIVE_INT, &s->need_rebuild) &&
              attr_write(f, "started", H5T_NATIVE_INT, &s->started) &&
+             attr_write(f, "verlet_ready", H5T_NATIVE_INT, &s->verlet_ready) &&
              attr_write(f, "disp_step", H5T_NATIVE_DOUBLE, &s->disp_step) &&
              attr_write(f, "list_skin", H5T_NATIVE_DOUBLE, &s->list_skin) &&
              attr_write(f, "dt_last", H5T_NATIVE_DOUBLE, &s->dt_last) &&
@@ -291,8 +292,7 @@ static int write_run_state(hid_t f, const sph_sim *s)
     ok = g >= 0 && dset_write(g, "xref", H5T_NATIVE_DOUBLE, s->n_active, 1, s->xref) &&
          dset_write(g, "zref", H5T_NATIVE_DOUBLE, s->n_active, 1, s->zref);
     if (ok && s->cfg.integrator == SPH_INTEGRATOR_VERLET)
-        ok = attr_write(g, "verlet_ready", H5T_NATIVE_INT, &s->verlet_ready) &&
-             dset_write(g, "du", H5T_NATIVE_DOUBLE, s->n, 1, s->u0) &&
+        ok = dset_write(g, "du", H5T_NATIVE_DOUBLE, s->n, 1, s->u0) &&
              dset_write(g, "dw", H5T_NATIVE_DOUBLE, s->n, 1, s->w0) &&
              dset_write(g, "drho", H5T_NATIVE_DOUBLE, s->n, 1, s->rho0);
     if (ok && s->cfg.sps)
@@ -529,17 +529,13 @@ static sph_status read_into(sph_sim *s, hid_t f, const char *path, char **meta)
                         dset_read(f, "state/txz", H5T_NATIVE_DOUBLE, n, s->txz) &&
                         dset_read(f, "state/tzz", H5T_NATIVE_DOUBLE, n, s->tzz)))
         return sph_fail(s, SPH_EIO, "%s: cannot read the SPS stresses", path);
-    if (s->cfg.integrator == SPH_INTEGRATOR_VERLET) {
-        hid_t g = H5Gopen2(f, "state", H5P_DEFAULT);
-        const int ok = g >= 0 && attr_read(g, "verlet_ready", H5T_NATIVE_INT, &s->verlet_ready);
-        if (g >= 0)
-            H5Gclose(g);
-        if (!(ok && dset_read(f, "state/du", H5T_NATIVE_DOUBLE, n, s->u0) &&
-              dset_read(f, "state/dw", H5T_NATIVE_DOUBLE, n, s->w0) &&
-              dset_read(f, "state/drho", H5T_NATIVE_DOUBLE, n, s->rho0)))
-            return sph_fail(s, SPH_EIO, "%s: cannot read Verlet's last changes /state/du, dw, drho",
-                            path);
-    }
+    if (s->cfg.integrator == SPH_INTEGRATOR_VERLET &&
+        !(attr_read(f, "verlet_ready", H5T_NATIVE_INT, &s->verlet_ready) &&
+          dset_read(f, "state/du", H5T_NATIVE_DOUBLE, n, s->u0) &&
+          dset_read(f, "state/dw", H5T_NATIVE_DOUBLE, n, s->w0) &&
+          dset_read(f, "state/drho", H5T_NATIVE_DOUBLE, n, s->rho0)))
+        return sph_fail(s, SPH_EIO, "%s: cannot read Verlet's last changes /state/du, dw, drho",
+                        path);
     nz = dset_rows(f, "damping");
     if (nz > SPH_MAX_ZONES)
         return sph_fail(s, SPH_EIO, "%s: %zu damping zones (at most %d)", path, nz,
