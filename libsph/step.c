@@ -18,6 +18,13 @@
  * step), the change kept in the *0 arrays. */
 enum stage_kind { STAGE_PC, STAGE_VERLET, STAGE_EULER };
 
+/* The change a Verlet step keeps: this step's, less ra times its difference
+ * from the last one kept (the Robert-Asselin filter, see verlet_fluid). */
+static inline double kept_change(double change, double last, double ra)
+{
+    return change - ra * (change - last);
+}
+
 /* Ramp r(t) = (1 - cos(pi t / T)) / 2 on [0, T] and its derivative. */
 static void ramp(double t, double duration, double *r, double *dr)
 {
@@ -212,7 +219,7 @@ static void stage_solids(sph_sim *s, double dt_rho, double t, enum stage_kind ho
                                  : s->rho[i] - keep * s->rho0[i] + dt_rho * s->drhodt[i];
             r = floor_rho && r < rho0 ? rho0 : r;
             if (how != STAGE_PC) /* the change kept, as in verlet_fluid */
-                s->rho0[i] = r - s->rho[i] - ra * (r - s->rho[i] - s->rho0[i]);
+                s->rho0[i] = kept_change(r - s->rho[i], s->rho0[i], ra);
             s->rho[i] = r;
         }
         if (s->kind[i] == SPH_MOVING)
@@ -322,9 +329,9 @@ static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how
         un = u[i] - keep * du[i] + span * dudt[i];
         wn = w[i] - keep * dw[i] + span * dwdt[i];
         rn = rho[i] - keep * drho[i] + span * drhodt[i];
-        du[i] = un - u[i] - ra * (un - u[i] - du[i]);
-        dw[i] = wn - w[i] - ra * (wn - w[i] - dw[i]);
-        drho[i] = rn - rho[i] - ra * (rn - rho[i] - drho[i]);
+        du[i] = kept_change(un - u[i], du[i], ra);
+        dw[i] = kept_change(wn - w[i], dw[i], ra);
+        drho[i] = kept_change(rn - rho[i], drho[i], ra);
         x[i] = x0[i] + dt * vx;
         z[i] = z0[i] + dt * vz;
         u[i] = un;
@@ -533,10 +540,10 @@ sph_status sph_sim_step(sph_sim *s)
     st = begin_step(s, &dt);
     if (st)
         return st;
-    pairs = s->pairs_per_step;
     s->started = 1;
     if (s->cfg.integrator == SPH_INTEGRATOR_VERLET)
         return verlet_step(s, dt);
+    pairs = s->pairs_per_step;
 
     /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
     t0 = sph_wtime();

@@ -69,7 +69,7 @@ static void assert_same(sph_sim *a, sph_sim *b)
               ta.max_mach, ta.max_mach_t, tb.max_mach, tb.max_mach_t);
 }
 
-/* 45 steps, a checkpoint, 52 more (across Verlet's Euler step at 80):
+/* 45 steps, a checkpoint, 52 more (across two filter steps, period 7):
  * the resumed run must end with the same bits */
 static void restart_is_bit_for_bit(int integrator)
 {
