@@ -70,8 +70,10 @@ void sph_damping_run(sph_sim *s, double dt)
         /* the zone acts from x_start onwards, fully beyond x_end */
         const double dir = zn->x_end > zn->x_start ? 1.0 : -1.0;
         long i;
+        /* the particles are sorted by cell, so those in the zone are
+         * together: small chunks dealt in turn share them among threads */
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 128)
 #endif
         for (i = 0; i < (long)s->n_active; ++i) {
             double f;

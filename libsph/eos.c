@@ -1,14 +1,11 @@
 /* Tait equation of state, gamma = 7 (paper Eq. 7, 19). */
 #include <math.h>
 
-#include "sph/eos.h"
+#include "internal.h"
 
 double sph_eos_pressure(double rho, double rho0, double b)
 {
-    const double r = rho / rho0;
-    const double r2 = r * r;
-    const double r4 = r2 * r2;
-    return b * (r4 * r2 * r - 1.0); /* Eq. 7 */
+    return sph_tait_pressure(rho, rho0, b);
 }
 
 double sph_eos_density(double p, double rho0, double b)

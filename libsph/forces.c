@@ -127,7 +127,7 @@ void sph_sim_update_pressure(sph_sim *s)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         const double r = s->rho[i];
-        const double p = sph_eos_pressure(r, rho0, b);
+        const double p = sph_tait_pressure(r, rho0, b);
         s->p[i] = p;
     }
 }
@@ -224,7 +224,7 @@ static void pressure_and_pack(sph_sim *s)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         float *p = pk + SPH_PK * i;
-        const double r = s->rho[i], pr = sph_eos_pressure(r, rho0, b);
+        const double r = s->rho[i], pr = sph_tait_pressure(r, rho0, b);
         s->p[i] = pr;
         p[0] = (float)(s->x[i] - xc);
         p[1] = (float)(s->z[i] - zc);
@@ -251,12 +251,15 @@ void sph_forces_pass(sph_sim *s)
                     8 * (c->viscosity == SPH_VISC_LAMINAR) + 4 * (c->sps != 0) +
                     2 * (c->xsph != 0) + (c->delta > 0.0);
     double pairs = 0.0, ntrue = 0.0;
-    size_t i, nf = 0;
+    long i, nf = 0;
     pressure_and_pack(s);
     if (c->boundary == SPH_BOUNDARY_EXTRAPOLATED)
         extrapolate_walls(s);
     pass_table(s)[idx](s, &pairs, &ntrue);
-    for (i = 0; i < s->n_active; ++i)
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(+ : nf)
+#endif
+    for (i = 0; i < (long)s->n_active; ++i)
         nf += s->kind[i] == SPH_FLUID;
     s->pairs_per_step = pairs;
     s->mean_neighbors = nf ? ntrue / (double)nf : 0.0;
@@ -264,23 +267,24 @@ void sph_forces_pass(sph_sim *s)
 
 double sph_forces_dt_limit(const sph_sim *s)
 {
+    /* min over particles of h / (c0 + vsig) and (h^2 / |F|^2)^(1/4) is each
+     * term at the largest vsig and |F|^2 (both decrease with them, and so
+     * do their rounded values): two max reductions, no roots per particle */
     const double h = s->h, c0 = s->c0;
-    double lim = h / c0;
+    double vmax = 0.0, f2max = 0.0, lim;
     long i;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(min : lim)
+#pragma omp parallel for schedule(static) reduction(max : vmax, f2max)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
-        double f2, l;
-        if (s->kind[i] != SPH_FLUID)
-            continue;
-        f2 = s->dudt[i] * s->dudt[i] + s->dwdt[i] * s->dwdt[i];
-        l = h / (c0 + s->vsig[i]);
-        if (f2 > 0.0 && sqrt(sqrt(h * h / f2)) < l)
-            l = sqrt(sqrt(h * h / f2));
-        if (l < lim)
-            lim = l;
+        const double f2 = s->dudt[i] * s->dudt[i] + s->dwdt[i] * s->dwdt[i];
+        const int fluid = s->kind[i] == SPH_FLUID;
+        vmax = fluid && s->vsig[i] > vmax ? s->vsig[i] : vmax;
+        f2max = fluid && f2 > f2max ? f2 : f2max;
     }
+    lim = h / (c0 + vmax);
+    if (f2max > 0.0 && sqrt(sqrt(h * h / f2max)) < lim)
+        lim = sqrt(sqrt(h * h / f2max));
     return lim;
 }
 

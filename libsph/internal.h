@@ -112,6 +112,16 @@ static inline double sph_kernel_shape(int kernel, double q)
     return 0.0;
 }
 
+/* The Tait pressure (paper Eq. 7, gamma = 7), inline for the sweeps over
+ * every particle; sph_eos_pressure is the public form. */
+static inline double sph_tait_pressure(double rho, double rho0, double b)
+{
+    const double r = rho / rho0;
+    const double r2 = r * r;
+    const double r4 = r2 * r2;
+    return b * (r4 * r2 * r - 1.0); /* Eq. 7 */
+}
+
 struct sph_sim {
     sph_config cfg;
     double h;        /* smoothing length */

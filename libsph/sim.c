@@ -355,7 +355,7 @@ sph_status sph_sim_add_particles(sph_sim *s, size_t n, const double *x,
         s->w[k] = w ? w[i] : 0.0;
         s->rho[k] = rho ? rho[i] : s->cfg.rho0;
         s->mass[k] = mass ? mass[i] : s->rho[k] * dx2;
-        s->p[k] = sph_eos_pressure(s->rho[k], s->cfg.rho0, s->b);
+        s->p[k] = sph_tait_pressure(s->rho[k], s->cfg.rho0, s->b);
         s->kind[k] = kind[i];
         s->body[k] = kind[i] == SPH_MOVING ? body[i] : -1;
         s->id[k] = (int32_t)k;
@@ -387,7 +387,7 @@ sph_status sph_sim_set_hydrostatic(sph_sim *s, double z_surface, int set_mass)
     for (i = 0; i < s->n; ++i) {
         s->rho[i] = sph_eos_hydrostatic_density(s->z[i], z_surface, s->cfg.rho0,
                                                 s->cfg.g, s->b);
-        s->p[i] = sph_eos_pressure(s->rho[i], s->cfg.rho0, s->b);
+        s->p[i] = sph_tait_pressure(s->rho[i], s->cfg.rho0, s->b);
         if (set_mass)
             s->mass[i] = s->rho[i] * dx2;
     }

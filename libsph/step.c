@@ -189,10 +189,13 @@ static sph_status exclude_bad(sph_sim *s, const char *when)
 
 static size_t active_fluid(const sph_sim *s)
 {
-    size_t i, n = 0;
-    for (i = 0; i < s->n_active; ++i)
+    long i, n = 0;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(+ : n)
+#endif
+    for (i = 0; i < (long)s->n_active; ++i)
         n += s->kind[i] == SPH_FLUID;
-    return n;
+    return (size_t)n;
 }
 
 /* Advances boundary densities and body particles to the stage at t. */
@@ -303,7 +306,7 @@ static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how
     const double keep = how == STAGE_VERLET ? 1.0 : 0.0;
     const double ra = how == STAGE_VERLET ? VERLET_ASSELIN : 0.0;
     const int32_t *restrict kind = s->kind;
-    const double *restrict x0 = s->x0, *restrict z0 = s->z0;
+    double *restrict x0 = s->x0, *restrict z0 = s->z0;
     const double *restrict dudt = s->dudt, *restrict dwdt = s->dwdt;
     const double *restrict drhodt = s->drhodt, *restrict ux = s->ux, *restrict wx = s->wx;
     double *restrict du = s->u0, *restrict dw = s->w0, *restrict drho = s->rho0;
@@ -318,6 +321,9 @@ static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         double vx, vz, un, wn, rn;
+        /* the start of the step, for put-backs and the bodies' particles */
+        x0[i] = x[i];
+        z0[i] = z[i];
         if (kind[i] != SPH_FLUID)
             continue;
         vx = u[i] + 0.5 * dt * dudt[i];
@@ -425,6 +431,9 @@ static void sync_body_velocities(sph_sim *s)
     if (s->nbodies == 0)
         return;
     bodies_at(s, s->t, sb);
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static)
+#endif
     for (i = 0; i < (long)s->n_active; ++i)
         if (s->kind[i] == SPH_MOVING)
             move_body_particle(&sb[s->body[i]], s->x[i], s->z[i], &s->x[i], &s->z[i],
@@ -516,13 +525,10 @@ static sph_status end_step(sph_sim *s, double dt)
 /* One force pass, at phi^n (begin_step's). */
 static sph_status verlet_step(sph_sim *s, double dt)
 {
-    const size_t n = s->n_active;
     const int euler = !s->verlet_ready;
     const enum stage_kind how = euler ? STAGE_EULER : STAGE_VERLET;
     const double span = euler ? dt : s->dt_last + dt;
     double t0 = sph_wtime();
-    memcpy(s->x0, s->x, n * sizeof *s->x);
-    memcpy(s->z0, s->z, n * sizeof *s->z);
     verlet_fluid(s, dt, span, how);
     stage_solids(s, span, s->t + dt, how);
     finish_bodies(s, s->t + dt);
