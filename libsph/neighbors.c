@@ -70,6 +70,7 @@ void sph_neighbors_free(sph_neighbors *nb)
     free(nb->keys);
     free(nb->offsets);
     free(nb->code);
+    free(nb->tmp);
     free(nb);
 }
 
@@ -195,59 +196,83 @@ void sph_neighbors_row_range(const sph_neighbors *nb, long cz, long cx0, long cx
     *end = nb->cell_start[row + (size_t)cx1 + 1];
 }
 
-/* Writes value v as the k-th unit of width w at p. */
-static void put_unit(unsigned char *p, int w, size_t k, size_t v)
+/* Whether candidate j is a neighbour of point i (within the radius, not i,
+ * and for a solid point in SOLID_FLUID mode a fluid one), without a branch. */
+static inline int keeps(double xi, double zi, size_t i, size_t j, const double *x,
+                        const double *z, double r2max, int solid, const int32_t *kind)
 {
-    if (w == 1)
-        p[k] = (uint8_t)v;
-    else if (w == 2)
-        ((uint16_t *)(void *)p)[k] = (uint16_t)v;
-    else
-        ((uint32_t *)(void *)p)[k] = (uint32_t)v;
+    const double ddx = xi - x[j], ddz = zi - z[j];
+    /* solid is the same for every candidate: its branch predicts */
+    return (j != i) & (ddx * ddx + ddz * ddz < r2max) & (!solid || kind[j] == SPH_FLUID);
 }
 
-/* Visits the candidates of point i; encodes them at code if it is not NULL
- * (and records the point's cell). Returns how many pass the radius (and
- * mode) test. */
-static size_t scan_point(sph_neighbors *nb, size_t i, const double *x, const double *z,
-                         const int32_t *kind, int mode, unsigned char *code)
+/* Point i's cell (clamped into the grid). */
+static void point_cell(const sph_neighbors *nb, double xi, double zi, long *cx, long *cz)
 {
-    const double r2max = nb->radius * nb->radius;
-    const double xi = x[i], zi = z[i];
+    sph_neighbors_cell_of(nb, xi, zi, cx, cz);
+    if (*cx >= nb->ncx)
+        *cx = nb->ncx - 1;
+    if (*cz >= nb->ncz)
+        *cz = nb->ncz - 1;
+}
+
+/* How many of point i's candidates pass keeps(). */
+static size_t count_point(const sph_neighbors *nb, size_t i, const double *x,
+                          const double *z, const int32_t *kind, int mode)
+{
+    const double r2max = nb->radius * nb->radius, xi = x[i], zi = z[i];
     const int solid = mode == SPH_NEIGHBORS_SOLID_FLUID && kind[i] != SPH_FLUID;
-    const int w = nb->width;
     size_t cnt = 0;
     long cx, cz, dz;
-    sph_neighbors_cell_of(nb, xi, zi, &cx, &cz);
-    if (cx >= nb->ncx)
-        cx = nb->ncx - 1;
-    if (cz >= nb->ncz)
-        cz = nb->ncz - 1;
-    if (code) /* the first cell of the middle row's range */
-        nb->keys[i] = (int32_t)(cz * nb->ncx + (cx > 0 ? cx - 1 : 0));
+    point_cell(nb, xi, zi, &cx, &cz);
     for (dz = -1; dz <= 1; ++dz) {
-        size_t j, b, e, row = 0;
+        size_t j, b, e;
         sph_neighbors_row_range(nb, cz + dz, cx - 1, cx + 1, &b, &e);
-        for (j = b; j < e; ++j) {
-            const double ddx = xi - x[j], ddz = zi - z[j];
-            if (j == i || ddx * ddx + ddz * ddz >= r2max)
-                continue;
-            if (solid && kind[j] != SPH_FLUID)
-                continue;
-            if (code)
-                put_unit(code, w, 3 + cnt + row, j - b);
-            ++row;
-        }
-        if (code)
-            put_unit(code, w, (size_t)(dz + 1), row);
-        cnt += row;
+        for (j = b; j < e; ++j)
+            cnt += (size_t)keeps(xi, zi, i, j, x, z, r2max, solid, kind);
     }
     return cnt;
 }
 
-/* Bytes per unit that hold every row range of three cells (and so every
- * offset in it and every count). */
-static int unit_width(const sph_neighbors *nb)
+/* Encodes point i's list at code (and records the point's cell): the three
+ * rows' counts, then each kept candidate's offset in its row's range. The
+ * offsets are gathered in tmp first, every candidate written and the count
+ * moved on past the kept ones only, so that the test's outcome, about one
+ * in three, is not a branch to mispredict; tmp holds every candidate and
+ * one more. */
+static void list_point(sph_neighbors *nb, size_t i, const double *x, const double *z,
+                       const int32_t *kind, int mode, uint32_t *restrict tmp,
+                       unsigned char *code)
+{
+    const double r2max = nb->radius * nb->radius, xi = x[i], zi = z[i];
+    const int solid = mode == SPH_NEIGHBORS_SOLID_FLUID && kind[i] != SPH_FLUID;
+    size_t cnt = 0, k;
+    long cx, cz, dz;
+    point_cell(nb, xi, zi, &cx, &cz);
+    nb->keys[i] = (int32_t)(cz * nb->ncx + (cx > 0 ? cx - 1 : 0));
+    for (dz = -1; dz <= 1; ++dz) {
+        size_t j, b, e, row = 0;
+        uint32_t *restrict o = tmp + 3 + cnt;
+        sph_neighbors_row_range(nb, cz + dz, cx - 1, cx + 1, &b, &e);
+        for (j = b; j < e; ++j) {
+            o[row] = (uint32_t)(j - b);
+            row += (size_t)keeps(xi, zi, i, j, x, z, r2max, solid, kind);
+        }
+        tmp[dz + 1] = (uint32_t)row;
+        cnt += row;
+    }
+    if (nb->width == 1)
+        for (k = 0; k < 3 + cnt; ++k)
+            code[k] = (uint8_t)tmp[k];
+    else if (nb->width == 2)
+        for (k = 0; k < 3 + cnt; ++k)
+            ((uint16_t *)(void *)code)[k] = (uint16_t)tmp[k];
+    else
+        memcpy(code, tmp, (3 + cnt) * sizeof *tmp);
+}
+
+/* The most candidates a row range of three cells holds. */
+static size_t longest_range(const sph_neighbors *nb)
 {
     size_t longest = 0;
     long cz, cx;
@@ -258,7 +283,7 @@ static int unit_width(const sph_neighbors *nb)
             if (e - b > longest)
                 longest = e - b;
         }
-    return longest <= UINT8_MAX ? 1 : longest <= UINT16_MAX ? 2 : 4;
+    return longest;
 }
 
 sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
@@ -267,7 +292,7 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
     if (!nb || !x || !z)
         return sph_fail(NULL, SPH_EINVAL, "sph_neighbors_build: nb, x, z must not be NULL");
     long i;
-    size_t k, most = 0;
+    size_t k, most = 0, longest, stride;
     if (mode != SPH_NEIGHBORS_ALL && mode != SPH_NEIGHBORS_SOLID_FLUID)
         return sph_fail(NULL, SPH_EINVAL, "neighbour mode %d is not an sph_neighbors_mode",
                         mode);
@@ -277,15 +302,20 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
         return sph_fail(NULL, SPH_ESTATE,
                         "%zu points to list but only %zu were sorted inside the grid", n,
                         (size_t)nb->cell_start[nb->ncells]);
+    longest = longest_range(nb);
+    /* tmp per thread: three counts, every candidate of three rows, one more */
+    stride = 3 + 3 * longest + 1;
     if (!reserve((void **)&nb->offsets, &nb->off_cap, n + 1, sizeof *nb->offsets) ||
-        !reserve((void **)&nb->keys, &nb->key_cap, n, sizeof *nb->keys))
+        !reserve((void **)&nb->keys, &nb->key_cap, n, sizeof *nb->keys) ||
+        !reserve((void **)&nb->tmp, &nb->tmp_cap, stride * (size_t)sph_get_max_threads(),
+                 sizeof *nb->tmp))
         return sph_fail(NULL, SPH_ENOMEM, "out of memory for the lists of %zu points", n);
-    nb->width = unit_width(nb);
+    nb->width = longest <= UINT8_MAX ? 1 : longest <= UINT16_MAX ? 2 : 4;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static)
 #endif
     for (i = 0; i < (long)n; ++i)
-        nb->offsets[i + 1] = scan_point(nb, (size_t)i, x, z, kind, mode, NULL);
+        nb->offsets[i + 1] = count_point(nb, (size_t)i, x, z, kind, mode);
     nb->offsets[0] = 0;
     nb->total = 0;
     for (k = 0; k < n; ++k) {
@@ -300,10 +330,18 @@ sph_status sph_neighbors_build(sph_neighbors *nb, size_t n, const double *x,
                         nb->total);
     memset(nb->code + nb->offsets[n], 0, SPH_LIST_SPARE * 4);
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel
 #endif
-    for (i = 0; i < (long)n; ++i)
-        scan_point(nb, (size_t)i, x, z, kind, mode, nb->code + nb->offsets[i]);
+    {
+#ifdef _OPENMP
+        uint32_t *tmp = nb->tmp + stride * (size_t)omp_get_thread_num();
+#pragma omp for schedule(static)
+#else
+        uint32_t *tmp = nb->tmp;
+#endif
+        for (i = 0; i < (long)n; ++i)
+            list_point(nb, (size_t)i, x, z, kind, mode, tmp, nb->code + nb->offsets[i]);
+    }
     return SPH_OK;
 }
 

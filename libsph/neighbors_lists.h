@@ -23,6 +23,8 @@ struct sph_neighbors {
     unsigned char *code; /* per point: three row counts, then row offsets */
     size_t code_cap;
     int width;           /* bytes per count and offset: 1, 2 or 4 */
+    uint32_t *tmp;       /* a list as it is built, per thread (neighbors.c) */
+    size_t tmp_cap;
     size_t total, max_count;
 };
 
