@@ -39,6 +39,7 @@ OPTIONS = [  # one change at a time around the baseline
     ("h = 1.41 dx (coefh 1.0)", {"coefh": 1.0}),
     ("CFL 0.2", {"cfl": 0.2}),
     ("Verlet", {"integrator": "verlet"}),
+    ("Verlet, CFL 0.175", {"integrator": "verlet", "cfl": 0.175}),
     ("Verlet, CFL 0.2", {"integrator": "verlet", "cfl": 0.2}),
     ("δ-SPH 0.1", {"delta": 0.1}),
     ("cubic spline", {"kernel": "cubic"}),

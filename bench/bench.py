@@ -153,9 +153,13 @@ def measure(scene_name, n, threads, steps):
 
 
 def steps_for(n, quick):
+    """About 4e6 particle-steps, in whole filter periods and at least two, so
+    that every size pays its share of the filter (20 steps at 320k had none)."""
+    from sphtank.scene import DEFAULT_PHYSICS
     if quick:
         return 10
-    return max(20, min(400, int(4e6 / n)))
+    period = DEFAULT_PHYSICS["filter_period"]
+    return max(2, min(400, int(4e6 / n)) // period) * period
 
 
 def markdown(results, info):
