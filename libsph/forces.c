@@ -7,7 +7,7 @@
 #include "internal.h"
 #include "neighbors_lists.h"
 
-typedef void (*pass_fn)(sph_sim *, double *, double *);
+typedef void (*pass_fn)(sph_sim *, double *, double *, double *);
 
 /* pass_CLSXD: cubic, laminar, SPS, XSPH, density diffusion (0 or 1 each) */
 #define PASS_FN_(v, c, l, s, x, d) pass##v##_##c##l##s##x##d
@@ -244,25 +244,20 @@ static void pressure_and_pack(sph_sim *s)
     }
 }
 
-void sph_forces_pass(sph_sim *s)
+size_t sph_forces_pass(sph_sim *s)
 {
     const sph_config *c = &s->cfg;
     const int idx = 16 * (c->kernel == SPH_KERNEL_CUBIC) +
                     8 * (c->viscosity == SPH_VISC_LAMINAR) + 4 * (c->sps != 0) +
                     2 * (c->xsph != 0) + (c->delta > 0.0);
-    double pairs = 0.0, ntrue = 0.0;
-    long i, nf = 0;
+    double pairs = 0.0, ntrue = 0.0, nf = 0.0;
     pressure_and_pack(s);
     if (c->boundary == SPH_BOUNDARY_EXTRAPOLATED)
         extrapolate_walls(s);
-    pass_table(s)[idx](s, &pairs, &ntrue);
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(+ : nf)
-#endif
-    for (i = 0; i < (long)s->n_active; ++i)
-        nf += s->kind[i] == SPH_FLUID;
+    pass_table(s)[idx](s, &pairs, &ntrue, &nf);
     s->pairs_per_step = pairs;
-    s->mean_neighbors = nf ? ntrue / (double)nf : 0.0;
+    s->mean_neighbors = nf > 0.0 ? ntrue / nf : 0.0;
+    return (size_t)nf;
 }
 
 double sph_forces_dt_limit(const sph_sim *s)

@@ -16,7 +16,7 @@
  * Entries beyond 2h (the list skin) contribute exactly zero through the
  * clamped kernel factor instead of a branch. */
 
-static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
+static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out, double *fluid_out)
 {
     const long n = (long)s->n_active;
     const float h = (float)s->h, inv_h = (float)(1.0 / s->h);
@@ -59,7 +59,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
     const float ddt_hyd = (float)(s->cfg.rho0 * g / (s->c0 * s->c0));
 #endif
     const int dynamic = s->cfg.boundary == SPH_BOUNDARY_DYNAMIC;
-    double pairs = 0.0, ntrue = 0.0;
+    double pairs = 0.0, ntrue = 0.0, nfluid = 0.0;
     long a;
     (void)wk;
 #if PASS_AVX2
@@ -69,7 +69,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 #endif
 
 #ifdef _OPENMP
-#pragma omp parallel num_threads(sph_list_team(s)) reduction(+ : pairs, ntrue)
+#pragma omp parallel num_threads(sph_list_team(s)) reduction(+ : pairs, ntrue, nfluid)
 #endif
     {
     int32_t *restrict nbr = sph_list_buffer(s);
@@ -225,6 +225,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
             drhodt[a] = drho;
             vsig[a] = vs;
             ntrue += nt;
+            nfluid += 1.0;
 #if PASS_SPS
             /* the strain rate, turned into the stress after the loop */
             ntxx[a] = gxx;
@@ -258,5 +259,6 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out)
 #endif
     *pairs_out = pairs;
     *true_out = ntrue;
+    *fluid_out = nfluid;
 }
 #undef PASS_PKROW

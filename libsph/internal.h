@@ -244,8 +244,9 @@ void sph_sim_set_list_skin(sph_sim *sim, double skin);
 void sph_sim_update_pressure(sph_sim *sim);
 
 /* One evaluation of the rates at the current state, the pressures of the
- * equation of state included (forces.c). */
-void sph_forces_pass(sph_sim *sim);
+ * equation of state included (forces.c); returns the number of active fluid
+ * particles. */
+size_t sph_forces_pass(sph_sim *sim);
 
 /* Stability limit of the time step from the last force pass (forces.c). */
 double sph_forces_dt_limit(const sph_sim *sim);

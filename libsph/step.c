@@ -187,17 +187,6 @@ static sph_status exclude_bad(sph_sim *s, const char *when)
     return sph_sim_rebuild(s);
 }
 
-static size_t active_fluid(const sph_sim *s)
-{
-    long i, n = 0;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(+ : n)
-#endif
-    for (i = 0; i < (long)s->n_active; ++i)
-        n += s->kind[i] == SPH_FLUID;
-    return (size_t)n;
-}
-
 /* Advances boundary densities and body particles to the stage at t. */
 static void stage_solids(sph_sim *s, double dt_rho, double t, enum stage_kind how)
 {
@@ -447,6 +436,7 @@ static sph_status begin_step(sph_sim *s, double *dt)
 {
     sph_status st;
     double limit, t0;
+    size_t nfluid;
     sph_clear_error(s);
     if (s->n == 0)
         return sph_fail(s, SPH_ESTATE, "the simulation has no particles");
@@ -457,15 +447,15 @@ static sph_status begin_step(sph_sim *s, double *dt)
     st = sph_sim_refresh(s);
     if (st)
         return st;
-    if (s->n_fluid0 > 0 && active_fluid(s) == 0)
-        return sph_fail(s, SPH_EUNSTABLE,
-                        "all %zu fluid particles have been excluded by step %ld (last: %s)",
-                        s->n_fluid0, s->step, s->excl);
 
     t0 = sph_wtime();
     sync_body_velocities(s);
-    sph_forces_pass(s);
+    nfluid = sph_forces_pass(s);
     s->t_forces += sph_wtime() - t0;
+    if (s->n_fluid0 > 0 && nfluid == 0)
+        return sph_fail(s, SPH_EUNSTABLE,
+                        "all %zu fluid particles have been excluded by step %ld (last: %s)",
+                        s->n_fluid0, s->step, s->excl);
     limit = sph_forces_dt_limit(s);
     s->dt_limit = s->cfg.cfl_max * limit;
     if (s->cfg.dt_mode != SPH_DT_FIXED) {
