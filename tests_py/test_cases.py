@@ -82,6 +82,10 @@ def test_dam_break_front_follows_martin_moyce(dam):
     assert header == "t [s],x_front [m]"
     front = np.loadtxt(os.path.join(out, "front.csv"), delimiter=",", skiprows=1)
     assert front[0, 1] == pytest.approx(0.25 - 0.005, abs=1e-9)  # x_front = a at t = 0
+    assert_front_follows_martin_moyce(m)
+
+
+def assert_front_follows_martin_moyce(m):
     # within 10% of the experiment for T <= 3, its own scatter (measured
     # max 5.3%, mean 2.2%)
     assert m["front_error_max_T_le_3"] < 0.10
@@ -96,6 +100,10 @@ def test_standing_wave_period(standing):
     out, res = standing
     m = common_files(out)["metrics"]
     assert m["n_periods"] >= 4
+    assert_standing_wave_period_and_decay(m)
+
+
+def assert_standing_wave_period_and_decay(m):
     # 3%, the README's target; measured -0.65% at dx = 0.02 m with h = 1.98 dx
     # (-3.5% at h = 1.41 dx, docs/numerics.md section 7)
     assert abs(m["period_error"]) < 0.03
@@ -114,12 +122,10 @@ def test_verlet_keeps_the_standing_wave_and_the_dam_break(tmp_path_factory):
         assert info["config"]["integrator"] == "verlet"
         m = info["metrics"]
         if name == "standing_wave":
-            # the 3% target; measured -0.62% with either integrator
-            assert abs(m["period_error"]) < 0.03
-            assert m["first_crest_m"] == pytest.approx(m["theory_crest_m"], rel=0.1)
-            assert -0.01 <= m["amplitude_decay_per_period"] < 0.02
+            # measured -0.62% with either integrator
+            assert_standing_wave_period_and_decay(m)
         else:
-            assert m["front_error_max_T_le_3"] < 0.10  # the experiment's scatter
+            assert_front_follows_martin_moyce(m)
 
 
 @pytest.fixture(scope="module")
