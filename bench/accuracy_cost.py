@@ -37,6 +37,8 @@ from study_case import BASELINE, DEPTH, HEIGHT, PERIOD, flume  # noqa: E402,F401
 STUDY_CASE = os.path.join(HERE, "study_case.py")
 OPTIONS = [  # one change at a time around the baseline
     ("h = 1.41 dx (coefh 1.0)", {"coefh": 1.0}),
+    ("h = 2.12 dx (coefh 1.5)", {"coefh": 1.5}),
+    ("h = 2.26 dx (coefh 1.6)", {"coefh": 1.6}),
     ("CFL 0.2", {"cfl": 0.2}),
     ("Verlet", {"integrator": "verlet"}),
     ("Verlet, CFL 0.175", {"integrator": "verlet", "cfl": 0.175}),

@@ -38,6 +38,7 @@ def test_accuracy_study_quick():
     (["late_waves.py", "--dx", "0.05", "--length", "6", "--t-end", "8", "--late", "6"],
      ["| 1.50 | ", "| 3.00 | "]),
     (["gauge_response.py", "--dx", "0.02", "--lengths", "40"], ["| 40 | "]),
+    (["irregular_decay.py", "--dx", "0.08", "--t-end", "25"], ["  x =  8.0 m: "]),
 ])
 def test_numerics_scripts_run(args, expected):
     # the commands behind docs/numerics.md's tables
