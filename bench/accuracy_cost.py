@@ -57,10 +57,13 @@ OPTIONS = [  # one change at a time around the baseline
 
 def parse_options(items):
     """OPTION=VALUE strings from the command line as physics options
-    (numbers where they parse as numbers)."""
+    (numbers where they parse as numbers, true and false as booleans)."""
     out = {}
     for item in items:
         key, _, value = item.partition("=")
+        if value in ("true", "false"):
+            out[key] = value == "true"
+            continue
         try:
             out[key] = float(value)
         except ValueError:

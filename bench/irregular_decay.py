@@ -16,34 +16,21 @@ import tempfile
 import numpy as np
 from scipy import fft
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "cases"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "cases"))
 import irregular_flume as case  # noqa: E402  (the case's sea, flume and bands)
+from accuracy_cost import parse_options  # noqa: E402
 
 GAUGES = (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0)
-
-
-def option(text):
-    """NAME=VALUE with VALUE a number, true/false or a word."""
-    key, _, value = text.partition("=")
-    if value in ("true", "false"):
-        return key, value == "true"
-    try:
-        return key, float(value)
-    except ValueError:
-        return key, value
 
 
 def band_ratios(t, eta, x):
     """Measured over linear energy in each of the case's ENERGY_BANDS, over
     the samples t (uniform) of one gauge at x."""
-    from sphtank import waves
-    sea = case.sea().setup(case.DEPTH, waves.G)
-    k = np.array([waves.wave_number(om, case.DEPTH) for om in sea.omega])
-    linear = np.cos(np.outer(t, sea.omega) - k * x + sea.phase) @ sea.amp
     f = fft.rfftfreq(len(t), t[1] - t[0])
     measured = np.abs(fft.rfft(eta - np.mean(eta))) ** 2
-    target = np.abs(fft.rfft(linear)) ** 2
+    target = np.abs(fft.rfft(case.target_elevation(x, t))) ** 2
     fp = 1.0 / case.TP
     out = []
     for lo, hi in case.ENERGY_BANDS:
@@ -60,12 +47,16 @@ def main(argv=None):
                     help="physics options, e.g. coefh=1.5 sps=false")
     ap.add_argument("--threads", type=int, default=1)
     a = ap.parse_args(argv)
+    # a shorter window leaves the lowest band without a frequency of its own
+    if a.t_end < case.WARM_UP + 10.0:
+        ap.error(f"--t-end {a.t_end:g} s: the record starts at {case.WARM_UP:g} s and needs "
+                 f"10 s more, so at least {case.WARM_UP + 10.0:g} s")
     import sphtank as st
     scene = case.CASE.scene(a.dx, None, False)
     for x in GAUGES:
         if x not in case.ARRAY:
             scene.gauge(x)
-    options = dict(option(s) for s in a.set)
+    options = parse_options(a.set)
     if options:
         scene.physics(**options)
     with tempfile.TemporaryDirectory() as d:

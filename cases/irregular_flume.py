@@ -58,14 +58,17 @@ def energy_by_band(sep):
     return out
 
 
-def linear_hm0(x, t0, t1, dt=0.05):
-    """4 sigma of the target sea propagated to x by linear theory over
-    [t0, t1]: Hs itself over a whole repeat period, less or more over a part
-    of it (the components' beats)."""
+def target_elevation(x, t):
+    """The target sea propagated to x by linear theory, at the times t."""
     w = sea().setup(DEPTH, waves.G)
     k = np.array([waves.wave_number(om, DEPTH) for om in w.omega])
-    t = np.arange(t0, t1, dt)
-    return float(4.0 * np.std(np.cos(np.outer(t, w.omega) - k * x + w.phase) @ w.amp))
+    return np.cos(np.outer(t, w.omega) - k * x + w.phase) @ w.amp
+
+
+def linear_hm0(x, t0, t1, dt=0.05):
+    """4 sigma of the target sea at x over [t0, t1]: Hs itself over a whole
+    repeat period, less or more over a part of it (the components' beats)."""
+    return float(4.0 * np.std(target_elevation(x, np.arange(t0, t1, dt))))
 
 
 class IrregularFlume(Case):
