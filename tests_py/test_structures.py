@@ -87,6 +87,39 @@ def test_overtopping_counts_a_released_column(tmp_path):
     assert np.sum(q[1:] * np.diff(r.t)) == pytest.approx(vol[-1], rel=1e-9)
 
 
+def _weir(pump):
+    """Water 7 cm above a weir's crest pours over it into a dry basin (at 4 cm
+    of head, two spacings, the corner in front of the weir leaks: numerics.md
+    section 13)."""
+    s = st.Scene(dx=0.02, depth=0.2, name="weir")
+    s.tank(length=2.0, height=0.4)
+    s.piston(wave=st.RegularWave(0.002, 1.0), absorbing=True, drift_time=0.5,
+             pump_back="weir" if pump else None)
+    s.solid([(1.2, 0.0), (1.2, 0.13), (1.4, 0.13), (1.4, 0.0)], name="weir")
+    s.fill(x1=1.2)
+    s.overtopping(1.4, z_min=0.0, name="weir")
+    return s
+
+
+def test_pump_back_moves_the_paddle_on_by_the_overtopped_volume_over_the_depth(tmp_path):
+    runs = [st.run(_weir(pump), str(tmp_path / str(pump)), t_end=3.5, gauge_every=0.05,
+                   progress=False) for pump in (False, True)]
+    plain, pumped = (r.column("paddle_x")[-1] for r in runs)
+    volume = runs[1].column("weir_volume")[-1]
+    # 62 l/m pour over by 3.5 s (measured), still pouring, since the pump
+    # keeps the level. The pumping paddle has gone 0.21 m further than the
+    # plain one, two thirds of volume / depth = 0.31 m: the drift loop (0.5 s)
+    # and its two-period filter (2 s) follow a rising volume with a lag. Not
+    # pumping gives no difference, the wrong sign or scale (the volume not
+    # divided by the depth: 5x) falls outside, and the paddle may not overshoot
+    assert volume > 0.04
+    assert 0.5 * volume / 0.2 < pumped - plain < 1.05 * volume / 0.2
+    bad = _weir(True)
+    bad.paddles[0].pump_back = "crest"
+    with pytest.raises(ValueError, match="pump_back 'crest' names no overtopping section"):
+        bad.build()
+
+
 @pytest.mark.parametrize("call, message", [
     (lambda s: s.force("nothing"), "no solid named 'nothing'"),
     (lambda s: s.runup("nothing"), "no solid named 'nothing'"),

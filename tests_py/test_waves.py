@@ -48,6 +48,31 @@ def test_absorbing_formula_without_reflection_is_the_plain_piston():
         assert u == pytest.approx(A * w * math.cos(w * t), abs=1e-14)
 
 
+def test_pump_back_moves_the_neutral_position_and_makes_the_same_waves_about_it():
+    """With pump_back the drift term steers the paddle's mean to the
+    neutral position it is given, and about that position Eq. 26 commands
+    exactly what it commands about zero (the waves do not see the shift)."""
+    wave = RegularWave(0.08, 1.5)
+    p = Paddle("piston", 0.0, 0.0, 0.8, 0.45, wave, absorbing=True, pump_back="crest")
+    c, ref = AbsorbingController(p), AbsorbingController(p)
+    for t in np.linspace(0.137, 7.3, 23):
+        u0 = ref.command(t, 0.01, 0.003, 1e-4)
+        assert c.command(t, 0.01 + 0.25, 0.003, 1e-4, neutral=0.25) == pytest.approx(u0, abs=1e-12)
+    # no waves measured: the mean walks to the neutral position and stays
+    # (the drift time is 4.5 s; 60 s are 13 of them, so e^-13 of the start is left)
+    c = AbsorbingController(Paddle("piston", 0.0, 0.0, 0.8, 0.45, RegularWave(1e-9, 1.5),
+                                   absorbing=True, pump_back="crest"))
+    x, dt = 0.0, 1e-3
+    for n in range(60000):
+        x += dt * c.command(n * dt, x, 0.0, dt, neutral=0.05)
+    assert x == pytest.approx(0.05, abs=1e-4)
+    with pytest.raises(ValueError, match="only an absorbing piston pumps back"):
+        Paddle("piston", 0.0, 0.0, 0.8, 0.45, wave, pump_back="crest")
+    with pytest.raises(ValueError, match="drift_time must not be 0"):
+        Paddle("piston", 0.0, 0.0, 0.8, 0.45, wave, absorbing=True, pump_back="crest",
+               drift_time=0.0)
+
+
 def test_absorbing_gain_choices():
     wave = RegularWave(0.08, 1.5)
     exact = AbsorbingController(Paddle("piston", 0, 0, 0.8, 0.45, wave, absorbing=True))

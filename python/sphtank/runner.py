@@ -22,6 +22,7 @@ from ._lib import SphError, SphNoFluidError
 from .sim import Simulation, set_threads
 from .validate import positive
 from .wavemaker import AbsorbingController, DrivenController
+from .structures import Overtopping
 
 if TYPE_CHECKING:
     from .scene import Built
@@ -439,6 +440,11 @@ class Runner:
         self._fb = None  # (dt, displacements, face heights) for the next feedback step
         self._slice = max(1, int(SLICE_PARTICLE_STEPS / max(len(b.x), 1)))
         self._fb_bodies = [c.p.body for c in self.ctl]
+        # the section whose volume each paddle pumps back, and the depth it
+        # spreads that volume over
+        by_name = {m.name: m for m in b.measures if isinstance(m, Overtopping)}
+        self._fb_pump = [(by_name[c.p.pump_back], c.p.depth) if c.p.pump_back else None
+                         for c in self.ctl]
         self._fb_probes = [c.p.x + 2.0 * _smoothing(b) for c in self.ctl]
         return st
 
@@ -579,10 +585,11 @@ class Runner:
             self._fb = (dt, dxs, etas)
         dt, dxs, zs = self._fb
         vx = []
-        for c, dx, z in zip(self.ctl, dxs, zs):
+        for c, dx, z, pump in zip(self.ctl, dxs, zs, self._fb_pump):
             if self.since_feedback % c.p.every == 0:
                 eta = 0.0 if math.isnan(z) else z - b.level
-                vx.append(c.command(sim.time, dx, eta, dt * c.p.every))
+                neutral = sim.section_volume(pump[0].handle) / pump[1] if pump else 0.0
+                vx.append(c.command(sim.time, dx, eta, dt * c.p.every, neutral))
             else:
                 vx.append(math.nan)
         self._fb = sim.step_paddles(self._fb_bodies, vx, self._fb_probes)

@@ -297,7 +297,7 @@ class Scene:
     def piston(self, wave: RegularWave | IrregularWave | FocusedWave | SolitaryWave | PaddleSeries | SurfaceSeries | None = None,
                x: float | None = None, top: float | None = None, absorbing: bool = False,
                gain: str = "exact", feedback_every: int = 1, drift_time: float | None = None,
-               ramp_periods: float = 2.0) -> Paddle:
+               ramp_periods: float = 2.0, pump_back: str | None = None) -> Paddle:
         """A piston paddle.
 
         Parameters
@@ -322,6 +322,12 @@ class Scene:
             zero; 3 periods by default, 0 turns it off.
         ramp_periods : float
             The start-up ramp, in wave periods.
+        pump_back : str, optional
+            The name of an :meth:`overtopping` section: an absorbing piston
+            then keeps the still level as a return pump would, its mean
+            position following the volume that has crossed the section
+            divided by the depth (the flume gets back at the paddle what it
+            lost over the structure).
 
         Returns
         -------
@@ -330,7 +336,7 @@ class Scene:
         """
         return self._add_paddle("piston", wave, x, top, absorbing=absorbing, gain=gain,
                                 feedback_every=feedback_every, drift_time=drift_time,
-                                ramp_periods=ramp_periods)
+                                ramp_periods=ramp_periods, pump_back=pump_back)
 
     def flap(self, wave: RegularWave | None = None, x: float | None = None,
              top: float | None = None, hinge_z: float | None = None,
@@ -785,6 +791,12 @@ class Scene:
                for i, s in enumerate(self._solids)}
         for m in self.measures:
             m.check(self, ids)
+        from .structures import Overtopping
+        sections = [m.name for m in self.measures if isinstance(m, Overtopping)]
+        for p in self.paddles:
+            if p.pump_back is not None and p.pump_back not in sections:
+                raise ValueError(f"pump_back {p.pump_back!r} names no overtopping section; "
+                                 f"sections: {', '.join(sections) or 'none'}")
         names = [g["name"] for g in self.gauges] + [c for c, _ in self.samplers] + \
             [c.split(" [")[0] for m in self.measures for c in m.columns]
         dup = sorted({c for c in names if names.count(c) > 1})

@@ -72,11 +72,14 @@ class Paddle:
     the wave's (peak) frequency, "long_wave" the sqrt(g/h) of DualSPHysics
     and REEF3D, "broadband" a filter that follows omega / C0 over the band. drift_time [s] sets
     the slow correction that keeps the mean position near zero (None: 3
-    periods; 0: off)."""
+    periods; 0: off). pump_back names an overtopping section: the mean
+    position then follows the volume that has crossed it divided by the
+    depth, so that the still level holds as a laboratory's return pump keeps
+    it."""
 
     def __init__(self, kind, x, bed, top, depth, wave=None, g=waves.G, absorbing=False,
                  gain="exact", feedback_every=1, drift_time=None, ramp_periods=2.0,
-                 hinge_z=None):
+                 hinge_z=None, pump_back=None):
         if kind not in ("piston", "flap"):
             raise ValueError(f"paddle kind {kind!r} must be 'piston' or 'flap'")
         if absorbing and kind != "piston":
@@ -105,12 +108,18 @@ class Paddle:
             drift_time = number("drift_time", drift_time, 0.0, 1e6)
         if hinge_z is not None:
             hinge_z = number("hinge_z", hinge_z)
+        if pump_back is not None and not (absorbing and isinstance(pump_back, str) and pump_back):
+            raise ValueError(f"pump_back {pump_back!r} must name an overtopping section, and "
+                             "only an absorbing piston pumps back (its drift term moves it)")
+        if pump_back is not None and drift_time == 0.0:
+            raise ValueError("pump_back needs the drift correction: drift_time must not be 0")
         if absorbing and wave is None:
             raise ValueError("an absorbing paddle needs its target wave: the gain and D "
                              "depend on the wave frequency (use a small height to mostly absorb)")
         self.kind, self.x, self.bed, self.top = kind, float(x), float(bed), float(top)
         self.depth, self.g, self.wave = float(depth), float(g), wave
         self.absorbing, self.gain, self.every = bool(absorbing), gain, int(feedback_every)
+        self.pump_back = pump_back
         self.hinge_z = self.bed if hinge_z is None else float(hinge_z)
         period = wave.period if isinstance(wave, RegularWave) else None
         self.drift_time = (3.0 * period if period else 5.0) if drift_time is None else drift_time
@@ -181,6 +190,8 @@ class Paddle:
                 out.update(gain=self.gain, feedback_every_steps=self.every,
                            drift_time_s=self.drift_time, evanescent_sum_D_at_peak=self.d)
                 out.update(self._describe_broadband())
+                if self.pump_back:
+                    out.update(pump_back=self.pump_back)
             return out
         if self.wave:
             out.update(height_m=self.wave.height, period_s=self.wave.period,
@@ -188,6 +199,8 @@ class Paddle:
         if self.absorbing:
             out.update(gain=self.gain, feedback_every_steps=self.every,
                        drift_time_s=self.drift_time, evanescent_sum_D=self.d)
+            if self.pump_back:
+                out.update(pump_back=self.pump_back)
             out.update(self._describe_broadband())
         return out
 
@@ -391,8 +404,10 @@ class AbsorbingController:
     with G = omega / C0 and no reflection this is exactly the plain piston
     velocity; with G = sqrt(g/h) it is the long-wave active absorption of
     DualSPHysics. With drift_time > 0, the mean level is taken out of the
-    measured elevation and a slow term -X_mean / drift_time (X_mean low-passed
-    over two periods) keeps the paddle near its neutral position."""
+    measured elevation and a slow term -X_mean / drift_time (X_mean the
+    displacement from the neutral position, low-passed over two periods)
+    keeps the paddle near its neutral position: zero, or, for a paddle that
+    pumps back, the overtopped volume over the depth."""
 
     def __init__(self, paddle, state=None):
         self.p = paddle
@@ -438,16 +453,18 @@ class AbsorbingController:
         return (r * self.amp * self.p.c0 * c + self.p.d * x_disp,
                 dr * self.amp * s + r * self.amp * self.omega * c)
 
-    def command(self, t, x_disp, eta_measured, dt):
+    def command(self, t, x_disp, eta_measured, dt, neutral=0.0):
         """Paddle velocity for the coming step from the paddle displacement
         and the elevation measured at its face. The feedback acts on the
         waves, not on the mean level: a set-up of a millimetre would otherwise
-        walk the paddle away by centimetres (gain times drift time)."""
-        eta_t, u_t = self.target(t, x_disp)
+        walk the paddle away by centimetres (gain times drift time). neutral
+        [m] is the position the drift term steers the mean to; the waves are
+        made and absorbed about it."""
+        eta_t, u_t = self.target(t, x_disp - neutral)
         a = min(1.0, dt / self.filter_time)
         if self.p.drift_time > 0.0:
             self.eta_mean += a * (eta_measured - self.eta_mean)
-            self.x_mean += a * (x_disp - self.x_mean)
+            self.x_mean += a * (x_disp - neutral - self.x_mean)
         error = eta_t - (eta_measured - self.eta_mean)  # Eq. 26
         u = u_t + (self.gain * error if self.filter is None else self.filter.output(error, t))
         if self.p.drift_time > 0.0:
@@ -468,7 +485,7 @@ class DrivenController:
     def state(self):
         return {}
 
-    def command(self, t, x_disp, eta_measured, dt):
+    def command(self, t, x_disp, eta_measured, dt, neutral=0.0):
         sig = self.p.signal
         if dt <= 0.0:
             return float(sig.velocity(t, self.p.ramp)[0])
