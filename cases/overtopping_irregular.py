@@ -3,8 +3,9 @@ EurOtop (2018) mean-value formula for smooth slopes.
 
 A JONSWAP sea (Hs 0.08 m, Tp 1.5 s, gamma 3.3) from an absorbing piston in
 0.4 m of water meets a smooth 1:3 dike whose crest is Rc = 0.1 m above the
-still level; the water that overtops the crest falls onto a dry plateau
-behind it. The incident Hm0 and Tm-1,0 are separated from the dike's
+still level; the water that overtops the crest falls into a basin behind
+it, and the paddle pumps it back (its mean position follows the overtopped
+volume, Scene.piston's pump_back), so the still level holds. The incident Hm0 and Tm-1,0 are separated from the dike's
 reflection at a three-gauge array (sphtank.analysis.incident_reflected),
 and the mean discharge over the record (more than 300 waves) is compared
 with EurOtop's Eqs. 5.10-5.11 for those waves, inside the band that the
@@ -27,10 +28,14 @@ COT = 3.0                # the dike's seaward slope 1:3
 X_TOE = 3.2
 X_CREST = X_TOE + COT * (DEPTH + RC)
 X_LEE = X_CREST + 0.1    # the crest is 0.1 m wide; the section is at its landward edge
-LENGTH = X_LEE + 0.8
-LEE_Z = DEPTH + 0.02     # the dry plateau behind the crest
-DIKE = [(X_TOE, 0.0), (X_CREST, DEPTH + RC), (X_LEE, DEPTH + RC), (X_LEE, LEE_Z),
-        (LENGTH, LEE_Z), (LENGTH, 0.0)]
+# The overtopped water falls into a basin as deep as the water (a laboratory's
+# collection tank) and holds a whole EurOtop record's volume with room to
+# spare: from a plateau just behind the crest it washed back over it
+# (docs/numerics.md).
+BASIN_Z = 0.1
+LENGTH = X_LEE + 1.0
+DIKE = [(X_TOE, 0.0), (X_CREST, DEPTH + RC), (X_LEE, DEPTH + RC), (X_LEE, BASIN_Z),
+        (LENGTH, BASIN_Z), (LENGTH, 0.0)]
 # gauge spacing about Lp/10 and Lp/4 (Mansard & Funke's advice), Lp = 2.7 m
 ARRAY = (1.6, 1.87, 2.27)
 BAND = (0.5 / TP, 3.0 / TP)
@@ -89,12 +94,15 @@ class OvertoppingIrregular(Case):
     def scene(self, dx, variant, paper):
         s = Scene(dx=dx, depth=DEPTH, name=self.name)
         s.tank(length=LENGTH, height=DEPTH + 0.45)
-        s.piston(wave=sea(), absorbing=True)
+        # the paddle's mean position follows the overtopped volume: the return pump
+        s.piston(wave=sea(), absorbing=True, pump_back="crest")
         s.solid(DIKE, name="dike")
         s.fill(x1=X_CREST)
         for x in ARRAY:
             s.gauge(x)
-        s.overtopping(X_LEE, z_min=DEPTH + RC, name="crest")
+        # from the basin's floor: water that clings to the crest's landward
+        # face on its way down has overtopped too
+        s.overtopping(X_LEE, z_min=BASIN_Z, name="crest")
         return s
 
     def metrics(self, result, variant):
@@ -106,8 +114,9 @@ class OvertoppingIrregular(Case):
         vol = result.column("crest_volume")
         w = t >= t0
         q = float((vol[w][-1] - vol[w][0]) / (t[w][-1] - t[w][0]))
-        # the flume keeps its water (no pump-back), so a level that falls
-        # raises the freeboard: EurOtop at the measured level tells the two apart
+        # the pump-back keeps the level to within the paddle's lag; a level
+        # that fell would raise the freeboard, so EurOtop at the measured
+        # level is reported beside
         late = t >= t[-1] - 50.0
         level = float(np.mean(recs[0][late]))
         mean, xi = eurotop_discharge(hm0, tm10, COT, RC)

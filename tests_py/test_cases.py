@@ -427,7 +427,7 @@ def test_overtopping_irregular_short_run_keeps_its_records(tmp_path_factory):
     info = common_files(out)
     assert info["metrics"] is None and info["metrics_error"]
     assert info["excluded"] == 0
-    # a wave breaking on the dike's slope overtops and falls onto the lee's
-    # plateau: jet and fall together (3.86 m/s: 19.5)
-    assert info["speed_of_sound"]["coefsound"] == 19.5
+    # a wave breaking on the dike's slope overtops and falls 0.45 m into the
+    # basin: jet and fall together (5.24 m/s: 26.5)
+    assert info["speed_of_sound"]["coefsound"] == 26.5
     assert "overtops" in info["speed_of_sound"]["reason"]
