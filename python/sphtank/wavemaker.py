@@ -183,6 +183,8 @@ class Paddle:
     def describe(self):
         out = {"kind": self.kind, "x": self.x, "absorbing": self.absorbing,
                "stroke_amplitude_m": self.stroke, "ramp_s": self.ramp}
+        if self.pump_back:
+            out["pump_back"] = self.pump_back
         if self.signal is not None:
             out.update(wave=self.signal.describe(), transfer_function_at_peak=self.c0,
                        kh_peak=self.k * self.depth)
@@ -190,8 +192,6 @@ class Paddle:
                 out.update(gain=self.gain, feedback_every_steps=self.every,
                            drift_time_s=self.drift_time, evanescent_sum_D_at_peak=self.d)
                 out.update(self._describe_broadband())
-                if self.pump_back:
-                    out.update(pump_back=self.pump_back)
             return out
         if self.wave:
             out.update(height_m=self.wave.height, period_s=self.wave.period,
@@ -199,8 +199,6 @@ class Paddle:
         if self.absorbing:
             out.update(gain=self.gain, feedback_every_steps=self.every,
                        drift_time_s=self.drift_time, evanescent_sum_D=self.d)
-            if self.pump_back:
-                out.update(pump_back=self.pump_back)
             out.update(self._describe_broadband())
         return out
 
