@@ -39,6 +39,8 @@ def test_accuracy_study_quick():
      ["| 1.50 | ", "| 3.00 | "]),
     (["gauge_response.py", "--dx", "0.02", "--lengths", "40"], ["| 40 | "]),
     (["irregular_decay.py", "--dx", "0.08", "--t-end", "25"], ["  x =  8.0 m: "]),
+    (["crest_sections.py", "--dx", "0.06", "--t-end", "14", "--pump"],
+     ["basin, pump-back", "l/m per wave: middle "]),
 ])
 def test_numerics_scripts_run(args, expected):
     # the commands behind docs/numerics.md's tables
