@@ -5,11 +5,12 @@ A JONSWAP sea (Hs 0.08 m, Tp 1.5 s, gamma 3.3) from an absorbing piston in
 0.4 m of water meets a smooth 1:3 dike whose crest is Rc = 0.1 m above the
 still level; the water that overtops the crest falls into a basin behind
 it, and the paddle pumps it back (its mean position follows the overtopped
-volume, Scene.piston's pump_back), so the still level holds. The incident Hm0 and Tm-1,0 are separated from the dike's
-reflection at a three-gauge array (sphtank.analysis.incident_reflected),
-and the mean discharge over the record (more than 300 waves) is compared
-with EurOtop's Eqs. 5.10-5.11 for those waves, inside the band that the
-standard deviations of their coefficients give at 90%."""
+volume, Scene.piston's pump_back), so the still level holds. The incident
+Hm0 and Tm-1,0 are separated from the dike's reflection at a three-gauge
+array (sphtank.analysis.incident_reflected), and the mean discharge over
+the record (more than 300 waves) is compared with EurOtop's Eqs. 5.10-5.11
+for those waves, inside the band that the standard deviations of their
+coefficients give at 90%."""
 import math
 
 import numpy as np
@@ -40,7 +41,7 @@ DIKE = [(X_TOE, 0.0), (X_CREST, DEPTH + RC), (X_LEE, DEPTH + RC), (X_LEE, BASIN_
 ARRAY = (1.6, 1.87, 2.27)
 BAND = (0.5 / TP, 3.0 / TP)
 WARM_UP = 15.0           # [s]: the slowest component in the band reaches the dike
-RECORD = 375.0           # [s]: 300 waves of Tm ~ 1.25 s; one repeat period of the signal
+RECORD = 400.0           # [s]: 312 waves of Tm 1.28 s (measured); one repeat period of the signal
 N_COMPONENTS = int(round((BAND[1] - BAND[0]) * RECORD))
 
 # EurOtop (2018) Eq. 5.10 (breaking waves) and 5.11 (its maximum, non-breaking),
@@ -79,7 +80,7 @@ def _tm10(sep, band):
 class OvertoppingIrregular(Case):
     name = "overtopping_irregular"
     description = "irregular sea on a smooth 1:3 dike: mean overtopping vs EurOtop (2018)"
-    # Hs/dx 2.7: 300 waves in about half an hour on one thread
+    # Hs/dx 2.7: 300 waves in about 50 minutes on one thread
     coarse_dx = 0.03
     output_every = 25.0
     gauge_every = 0.05
