@@ -207,12 +207,19 @@ def test_resume_refuses_an_edited_case(tmp_path):
 
 
 def test_resume_refuses_a_damaged_checkpoint(tmp_path):
+    from sphtank.sim import Simulation
     d = _stopped_run(tmp_path, "still_water")
     path = os.path.join(d, "checkpoint.h5")
-    size = os.path.getsize(path)
-    with open(path, "r+b") as fh:  # bytes inside the particle data
-        fh.seek(size // 2)
-        fh.write(os.urandom(64))
+    # bytes inside the particle positions: the file's middle, damaged before,
+    # fell where the run's wall-time limit had put it, at times in free space
+    p = Simulation.from_checkpoint(path)[0].particles
+    x = np.ascontiguousarray(p.x[:p.n_active], dtype=np.float64).tobytes()
+    with open(path, "rb") as fh:
+        at = fh.read().find(x)
+    assert at > 0
+    with open(path, "r+b") as fh:
+        fh.seek(at + len(x) // 2)
+        fh.write(bytes(64))
     r = cli("run", "--resume", d, "--quiet")
     err = r.stderr.read()
     assert r.wait(timeout=300) == 2, err
