@@ -41,6 +41,7 @@ def test_accuracy_study_quick():
     (["irregular_decay.py", "--dx", "0.08", "--t-end", "25"], ["  x =  8.0 m: "]),
     (["crest_sections.py", "--dx", "0.06", "--t-end", "14", "--pump"],
      ["basin, pump-back", "l/m per wave: middle "]),
+    (["weir_corner.py", "--dx", "0.05", "--t-end", "0.3"], [" put back, 0 lost, Max Mach "]),
 ])
 def test_numerics_scripts_run(args, expected):
     # the commands behind docs/numerics.md's tables
