@@ -7,8 +7,6 @@ corner in front of the weir leaking at two spacings of head
     .venv/bin/python bench/weir_corner.py --dx 0.01    # four spacings
 """
 import argparse
-import json
-import os
 import tempfile
 
 
@@ -26,9 +24,7 @@ def main(argv=None):
     s.solid([(1.2, 0.0), (1.2, a.crest), (1.4, a.crest), (1.4, 0.0)], name="weir")
     s.fill(x1=1.2)
     with tempfile.TemporaryDirectory() as d:
-        st.run(s, d, a.t_end, gauge_every=0.05, progress=False)
-        with open(os.path.join(d, "run.json")) as fh:
-            info = json.load(fh)
+        info = st.run(s, d, a.t_end, gauge_every=0.05, progress=False).info
     at = info["max_mach_at"]
     print(f"dx {a.dx:g} m, head {0.2 - a.crest:.3g} m, {a.t_end:g} s: {info['wall_returns']} "
           f"put back, {info['excluded']} lost, Max Mach {info['max_mach']:.3f} at t = "
