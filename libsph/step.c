@@ -519,6 +519,12 @@ static sph_status verlet_step(sph_sim *s, double dt)
     const enum stage_kind how = euler ? STAGE_EULER : STAGE_VERLET;
     const double span = euler ? dt : s->dt_last + dt;
     double t0 = sph_wtime();
+    if (euler) { /* no last change yet; the arrays may hold anything, NaN too */
+        const size_t n = s->n_active;
+        memset(s->u0, 0, n * sizeof *s->u0);
+        memset(s->w0, 0, n * sizeof *s->w0);
+        memset(s->rho0, 0, n * sizeof *s->rho0);
+    }
     verlet_fluid(s, dt, span, how);
     stage_solids(s, span, s->t + dt, how);
     finish_bodies(s, s->t + dt);

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "helpers.h"
+#include "../libsph/internal.h" /* the Verlet step's last-change arrays */
 
 /* 71 x 28 = 1988 fluid particles: a 1.0 m x 0.4 m tank at dx = 0.014 m. */
 static sph_sim *still_tank(sph_config *cfg)
@@ -128,6 +129,30 @@ Test(sim, verlet_gives_identical_bits_on_one_and_two_threads,
      .timeout = 120 * TEST_TIMEOUT_SCALE)
 {
     compare_threads(SPH_BOUNDARY_EXTRAPOLATED, SPH_INTEGRATOR_VERLET);
+}
+
+/* Verlet's first step has no last change to read: whatever its arrays held
+ * before (malloc's leftovers, NaN from an earlier run) must not reach the
+ * particles. Poisoning them with NaN stands in for such leftovers. */
+Test(sim, verlet_first_step_ignores_what_its_arrays_held, .timeout = 60 * TEST_TIMEOUT_SCALE)
+{
+    sph_config cfg = sph_config_default();
+    sph_sim *sim;
+    sph_stats s;
+    size_t i;
+    cfg.integrator = SPH_INTEGRATOR_VERLET;
+    cfg.boundary = SPH_BOUNDARY_DYNAMIC; /* the walls' densities keep a last change too */
+    sim = still_tank(&cfg);
+    cr_assert_not_null(sim, "%s", sph_last_error());
+    for (i = 0; i < sim->cap; ++i)
+        sim->u0[i] = sim->w0[i] = sim->rho0[i] = NAN;
+    cr_assert(sph_sim_run(sim, 1e9, 5, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
+    sph_sim_stats(sim, &s);
+    cr_assert(s.n_excluded == 0, "%zu particles excluded", s.n_excluded);
+    for (i = 0; i < sim->n; ++i)
+        cr_assert(isfinite(sim->u[i]) && isfinite(sim->w[i]) && isfinite(sim->rho[i]),
+                  "particle %zu not finite after the first steps", i);
+    sph_sim_free(sim);
 }
 
 Test(sim, views_share_memory_and_stats_add_up)
