@@ -238,13 +238,13 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out, double *f
 #endif
         }
     }
-    }
 #if PASS_SPS
     /* Eq. 10 with S from the SPH velocity gradient, stored as tau / rho^2
-     * for the next pass; a loop of its own, which vectorises the square
-     * roots and divisions that stalled the pair loop */
+     * for the next pass; a loop of its own (in the same team, after the
+     * pair loop's barrier), which vectorises the square roots and divisions
+     * that stalled the pair loop */
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
 #endif
     for (a = 0; a < n; ++a) {
         const double sxx = ntxx[a], sxz = ntxz[a], szz = ntzz[a];
@@ -257,6 +257,7 @@ static void PASS_NAME(sph_sim *s, double *pairs_out, double *true_out, double *f
         ntzz[a] = (2.0 * nut * szz - iso) * ir;
     }
 #endif
+    }
     *pairs_out = pairs;
     *true_out = ntrue;
     *fluid_out = nfluid;

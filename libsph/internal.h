@@ -303,7 +303,10 @@ typedef struct sph_moments {
 } sph_moments;
 sph_moments sph_gauge_gather(const sph_sim *sim, double x, double z, int want_fields);
 
-/* Ensures the neighbour lists are valid for the current positions. */
+/* Ensures the neighbour lists are valid for the current positions;
+ * _moved with the largest displacement squared since the lists were built
+ * already measured (by a sweep that had other work to do). */
 sph_status sph_sim_refresh(sph_sim *sim);
+sph_status sph_sim_refresh_moved(sph_sim *sim, double moved2);
 
 #endif

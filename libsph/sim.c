@@ -625,9 +625,17 @@ sph_status sph_sim_sort(sph_sim *s)
     return sph_sim_rebuild(s);
 }
 
+sph_status sph_sim_refresh_moved(sph_sim *s, double moved2)
+{
+    /* the coming step moves particles by about disp_step more; the limit
+     * is half the skin 2h * skin */
+    if (!s->need_rebuild && sqrt(moved2) + s->disp_step > s->h * s->list_skin)
+        s->need_rebuild = 1;
+    return s->need_rebuild ? sph_sim_rebuild(s) : SPH_OK;
+}
+
 sph_status sph_sim_refresh(sph_sim *s)
 {
-    const double lim = s->h * s->list_skin; /* half the skin 2h * skin */
     double dmax = 0.0;
     long i;
     if (!s->need_rebuild) {
@@ -639,9 +647,6 @@ sph_status sph_sim_refresh(sph_sim *s)
             const double d2 = ddx * ddx + ddz * ddz;
             dmax = d2 > dmax ? d2 : dmax;
         }
-        /* the coming step moves particles by about disp_step more */
-        if (sqrt(dmax) + s->disp_step > lim)
-            s->need_rebuild = 1;
     }
-    return s->need_rebuild ? sph_sim_rebuild(s) : SPH_OK;
+    return sph_sim_refresh_moved(s, dmax);
 }

@@ -150,21 +150,25 @@ static int particle_suspect(const sph_sim *s, size_t i)
     return !ok & (s->kind[i] != SPH_EXCLUDED);
 }
 
-/* Marks particles that left the domain or are not finite as excluded and
- * re-sorts if any were found. when names the point of the step. All n
- * particles are checked: new ones are not sorted into the active range yet. */
-static sph_status exclude_bad(sph_sim *s, const char *when)
+/* The count of particles (of all n: new ones are not sorted into the active
+ * range yet) that left the domain or are not finite. */
+static long count_suspects(const sph_sim *s, size_t from, size_t to)
 {
-    long i, nbad = 0;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(+ : nbad)
-#endif
-    for (i = 0; i < (long)s->n; ++i)
-        nbad += particle_suspect(s, (size_t)i);
-    if (nbad == 0)
-        return SPH_OK;
-    for (i = 0; i < (long)s->n; ++i) {
-        const int why = particle_bad(s, (size_t)i);
+    long nbad = 0;
+    size_t i;
+    for (i = from; i < to; ++i)
+        nbad += particle_suspect(s, i);
+    return nbad;
+}
+
+/* Marks the particles that left the domain or are not finite as excluded
+ * and re-sorts; called when a sweep counted some. when names the point of
+ * the step. */
+static sph_status exclude_found(sph_sim *s, const char *when)
+{
+    size_t i;
+    for (i = 0; i < s->n; ++i) {
+        const int why = particle_bad(s, i);
         if (!why)
             continue;
         if (why == 1) {
@@ -187,37 +191,52 @@ static sph_status exclude_bad(sph_sim *s, const char *when)
     return sph_sim_rebuild(s);
 }
 
+/* exclude_found after a sweep of its own. */
+static sph_status exclude_bad(sph_sim *s, const char *when)
+{
+    long i, nbad = 0;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(+ : nbad)
+#endif
+    for (i = 0; i < (long)s->n; ++i)
+        nbad += particle_suspect(s, (size_t)i);
+    return nbad ? exclude_found(s, when) : SPH_OK;
+}
+
+/* Advances one boundary particle's density and a body particle to the
+ * stage that sb holds (bodies_at). */
+static inline void stage_solid(sph_sim *s, long i, const sph_stage_body *sb, double dt_rho,
+                               enum stage_kind how)
+{
+    /* extrapolated walls get their density from the fluid in each force pass */
+    if (s->cfg.boundary == SPH_BOUNDARY_DYNAMIC) {
+        const double rho0 = s->cfg.rho0;
+        const double keep = how == STAGE_VERLET ? 1.0 : 0.0;
+        const double ra = how == STAGE_VERLET ? VERLET_ASSELIN : 0.0;
+        double r = how == STAGE_PC ? s->rho0[i] + dt_rho * s->drhodt[i]
+                                   : s->rho[i] - keep * s->rho0[i] + dt_rho * s->drhodt[i];
+        r = s->cfg.boundary_rho_floor && r < rho0 ? rho0 : r;
+        if (how != STAGE_PC) /* the change kept, as in verlet_fluid */
+            s->rho0[i] = kept_change(r - s->rho[i], s->rho0[i], ra);
+        s->rho[i] = r;
+    }
+    if (s->kind[i] == SPH_MOVING)
+        move_body_particle(&sb[s->body[i]], s->x0[i], s->z0[i], &s->x[i], &s->z[i], &s->u[i],
+                           &s->w[i]);
+}
+
 /* Advances boundary densities and body particles to the stage at t. */
 static void stage_solids(sph_sim *s, double dt_rho, double t, enum stage_kind how)
 {
     sph_stage_body *sb = s->stage;
-    const double rho0 = s->cfg.rho0;
-    const int floor_rho = s->cfg.boundary_rho_floor;
-    /* extrapolated walls get their density from the fluid in each force pass */
-    const int dynamic = s->cfg.boundary == SPH_BOUNDARY_DYNAMIC;
-    const double keep = how == STAGE_VERLET ? 1.0 : 0.0;
-    const double ra = how == STAGE_VERLET ? VERLET_ASSELIN : 0.0;
     long i;
     bodies_at(s, t, sb);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static)
 #endif
-    for (i = 0; i < (long)s->n_active; ++i) {
-        double r;
-        if (s->kind[i] == SPH_FLUID)
-            continue;
-        if (dynamic) {
-            r = how == STAGE_PC ? s->rho0[i] + dt_rho * s->drhodt[i]
-                                 : s->rho[i] - keep * s->rho0[i] + dt_rho * s->drhodt[i];
-            r = floor_rho && r < rho0 ? rho0 : r;
-            if (how != STAGE_PC) /* the change kept, as in verlet_fluid */
-                s->rho0[i] = kept_change(r - s->rho[i], s->rho0[i], ra);
-            s->rho[i] = r;
-        }
-        if (s->kind[i] == SPH_MOVING)
-            move_body_particle(&sb[s->body[i]], s->x0[i], s->z0[i], &s->x[i], &s->z[i],
-                               &s->u[i], &s->w[i]);
-    }
+    for (i = 0; i < (long)s->n_active; ++i)
+        if (s->kind[i] != SPH_FLUID)
+            stage_solid(s, i, sb, dt_rho, how);
 }
 
 static void save_state(sph_sim *s)
@@ -288,7 +307,7 @@ static void stage_fluid(sph_sim *s, double dt, double dtu, double t, int count)
  * of its amplitude per step to it, 0.03% per period for 1.2 s waves at
  * a CFL step of 3.8e-4 s (docs/numerics.md section 18). Periodic Euler
  * steps, the other cure, let still water's kinetic energy grow 50-fold in
- * 60 s. */
+ * 60 s. The same sweep advances the solids' particles (stage_solid). */
 static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how)
 {
     const int xsph = s->cfg.xsph;
@@ -303,8 +322,10 @@ static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how
     double *restrict rho = s->rho;
     const sph_solid *sol = s->solids;
     const size_t nsol = s->nsolids;
+    const sph_stage_body *sb = s->stage;
     long i, returns = 0;
     sph_solids_follow(s, s->t + dt);
+    bodies_at(s, s->t + dt, s->stage);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) reduction(+ : returns)
 #endif
@@ -313,8 +334,10 @@ static void verlet_fluid(sph_sim *s, double dt, double span, enum stage_kind how
         /* the start of the step, for put-backs and the bodies' particles */
         x0[i] = x[i];
         z0[i] = z[i];
-        if (kind[i] != SPH_FLUID)
+        if (kind[i] != SPH_FLUID) {
+            stage_solid(s, i, sb, span, how);
             continue;
+        }
         vx = u[i] + 0.5 * dt * dudt[i];
         vz = w[i] + 0.5 * dt * dwdt[i];
         if (xsph) {
@@ -380,26 +403,35 @@ static void record_peak(sph_sim *s, double peak, int what, double at[3])
     }
 }
 
-static void update_speed_stats(sph_sim *s, double dt)
+/* The end of a step in one sweep, where there were three (and as many
+ * wake-ups of the threads): the run's speed statistics, the pressures of
+ * the equation of state (a suspect particle keeps its last one) and the
+ * count of suspect particles, which it returns. */
+static long end_sweep(sph_sim *s, double dt)
 {
-    const double rho0 = s->cfg.rho0;
+    const double rho0 = s->cfg.rho0, b = s->b;
     double vmax2 = 0.0, fmax2 = 0.0, drho = 0.0;
-    long i;
+    long i, nbad = 0;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(max : vmax2, fmax2, drho)
+#pragma omp parallel for schedule(static) reduction(max : vmax2, fmax2, drho) \
+    reduction(+ : nbad)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
-        const double v2 = s->u[i] * s->u[i] + s->w[i] * s->w[i];
+        const double v2 = s->u[i] * s->u[i] + s->w[i] * s->w[i], r = s->rho[i];
+        const int bad = particle_suspect(s, (size_t)i);
         if (v2 > vmax2)
             vmax2 = v2;
         if (s->kind[i] == SPH_FLUID) {
-            const double d = fabs(s->rho[i] / rho0 - 1.0);
+            const double d = fabs(r / rho0 - 1.0);
             if (v2 > fmax2)
                 fmax2 = v2;
             if (d > drho)
                 drho = d;
         }
+        s->p[i] = bad ? s->p[i] : sph_tait_pressure(r, rho0, b);
+        nbad += bad;
     }
+    nbad += count_suspects(s, s->n_active, s->n);
     if (sqrt(fmax2) / s->c0 > s->max_mach) {
         s->max_mach = sqrt(fmax2) / s->c0;
         record_peak(s, fmax2, 0, s->mach_at);
@@ -409,6 +441,29 @@ static void update_speed_stats(sph_sim *s, double dt)
         record_peak(s, drho, 1, s->drho_at);
     }
     s->disp_step = sqrt(vmax2) * dt;
+    return nbad;
+}
+
+/* The start of a step in one sweep: the count of suspect particles (values
+ * written through the views since the last step) and, unless the lists are
+ * to be rebuilt anyway, the largest displacement squared since they were
+ * built (*moved2). */
+static long start_sweep(const sph_sim *s, double *moved2)
+{
+    const int track = !s->need_rebuild;
+    double dmax = 0.0;
+    long i, nbad = 0;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(max : dmax) reduction(+ : nbad)
+#endif
+    for (i = 0; i < (long)s->n_active; ++i) {
+        const double ddx = s->x[i] - s->xref[i], ddz = s->z[i] - s->zref[i];
+        const double d2 = track ? ddx * ddx + ddz * ddz : 0.0;
+        dmax = d2 > dmax ? d2 : dmax;
+        nbad += particle_suspect(s, (size_t)i);
+    }
+    *moved2 = dmax;
+    return nbad + count_suspects(s, s->n_active, s->n);
 }
 
 /* Body particles take the velocity their body has now (it may have been
@@ -435,16 +490,18 @@ static void sync_body_velocities(sph_sim *s)
 static sph_status begin_step(sph_sim *s, double *dt)
 {
     sph_status st;
-    double limit, t0;
+    double limit, t0, moved2;
     size_t nfluid;
     sph_clear_error(s);
     if (s->n == 0)
         return sph_fail(s, SPH_ESTATE, "the simulation has no particles");
-    /* catch values written through the particle views since the last step */
-    st = exclude_bad(s, "at its start");
-    if (st)
-        return st;
-    st = sph_sim_refresh(s);
+    if (start_sweep(s, &moved2)) {
+        st = exclude_found(s, "at its start");
+        if (!st)
+            st = sph_sim_refresh(s);
+    } else {
+        st = sph_sim_refresh_moved(s, moved2);
+    }
     if (st)
         return st;
 
@@ -498,17 +555,18 @@ static sph_status end_step(sph_sim *s, double dt)
     s->t += dt;
     s->step++;
     s->dt_last = dt;
-    update_speed_stats(s, dt);
-    st = exclude_bad(s, "at its end");
-    if (st)
-        return st;
+    if (end_sweep(s, dt)) {
+        st = exclude_found(s, "at its end");
+        if (st)
+            return st;
+        sph_sim_update_pressure(s);
+    }
     if (s->cfg.filter != SPH_FILTER_NONE && s->step % s->cfg.filter_period == 0) {
         t0 = sph_wtime();
-        sph_sim_update_pressure(s);
         sph_filter_run(s, s->cfg.filter, NULL);
+        sph_sim_update_pressure(s);
         s->t_filter += sph_wtime() - t0;
     }
-    sph_sim_update_pressure(s);
     return SPH_OK;
 }
 
@@ -526,7 +584,6 @@ static sph_status verlet_step(sph_sim *s, double dt)
         memset(s->rho0, 0, n * sizeof *s->rho0);
     }
     verlet_fluid(s, dt, span, how);
-    stage_solids(s, span, s->t + dt, how);
     finish_bodies(s, s->t + dt);
     s->verlet_ready = 1;
     s->t_integrate += sph_wtime() - t0;

@@ -47,6 +47,20 @@ def test_model_equation_lines_cite_their_equation():
             assert f"Eq. {m.group(1)}" in src, f"{ref}:{line} does not cite Eq. {m.group(1)}"
 
 
+def test_model_function_lines_name_their_function():
+    # a line cited with its function, `file:N` (`name`) or `:N` (`name`)
+    # after a file, must lie in that function: the nearest definition at or
+    # above it (a line starting in column 0 with a call-like name) is name's
+    for row in text(os.path.join(ROOT, "docs", "model.md")).splitlines():
+        ref = None
+        for m in re.finditer(r"`(libsph/[\w.]+)?:(\d+)` \(`(\w+)`\)", row):
+            ref = m.group(1) or ref
+            lines = text(os.path.join(ROOT, ref)).splitlines()[:int(m.group(2))]
+            opening = next(ln for ln in reversed(lines) if re.match(r"[a-z].*\b\w+\(", ln))
+            assert re.search(rf"\b{m.group(3)}\(", opening), \
+                f"{ref}:{m.group(2)} is not in {m.group(3)} ({opening!r})"
+
+
 SOURCES = sorted(glob.glob(os.path.join(ROOT, "python", "sphtank", "*.py")) +
                  glob.glob(os.path.join(ROOT, "libsph", "*.[ch]")) +
                  glob.glob(os.path.join(ROOT, "include", "sph", "*.h")) +
