@@ -14,9 +14,10 @@ import os as _os
 # OpenMP threads that wait at a barrier spin for 300 000 rounds by default
 # (libgomp): with another process on the cores, two 2-thread runs side by
 # side then took 19x the time of one, and a 2-thread run beside one busy core
-# was slower than on one thread. 300 rounds keep the speed alone and give
-# the fair share when shared (docs/performance.md). Set before libgomp loads.
-_os.environ.setdefault("GOMP_SPINCOUNT", "300")
+# was slower than on one thread. 1000 rounds give about the fair share when
+# shared and keep small scenes' second thread awake between a step's sweeps,
+# which 300 did not (docs/performance.md). Set before libgomp loads.
+_os.environ.setdefault("GOMP_SPINCOUNT", "1000")
 
 from . import analysis, waves  # noqa: F401,E402
 from ._lib import (SphError, SphInvalidError, SphIOError, SphMemoryError,  # noqa: F401
