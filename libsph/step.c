@@ -138,16 +138,33 @@ static int particle_bad(const sph_sim *s, size_t i)
     return 0;
 }
 
-/* particle_bad's test without branches, so that the sweep over every
- * particle vectorises: a comparison with NaN is false (the domain bounds
- * catch a non-finite position), and v - v is NaN for an infinite v. */
+/* particle_bad's test without branches, so that the sweeps over every
+ * particle vectorise: a comparison with NaN is false (the domain bounds
+ * catch a non-finite position), and v - v is NaN for an infinite v. The
+ * bounds are a local copy: through s, a store in the sweep could alias
+ * them. */
+typedef struct suspect_test {
+    double xmin, xmax, zmin, zmax;
+} suspect_test;
+
+static inline int suspect(const suspect_test *b, double x, double z, double u, double w,
+                          double r, int32_t kind)
+{
+    const int ok = (x >= b->xmin) & (x <= b->xmax) & (z >= b->zmin) & (z <= b->zmax) &
+                   (u - u == 0.0) & (w - w == 0.0) & (r > 0.0) & (r - r == 0.0);
+    return !ok & (kind != SPH_EXCLUDED);
+}
+
+static suspect_test suspect_bounds(const sph_sim *s)
+{
+    const suspect_test b = {s->cfg.xmin, s->cfg.xmax, s->cfg.zmin, s->cfg.zmax};
+    return b;
+}
+
 static int particle_suspect(const sph_sim *s, size_t i)
 {
-    const sph_config *c = &s->cfg;
-    const double x = s->x[i], z = s->z[i], u = s->u[i], w = s->w[i], r = s->rho[i];
-    const int ok = (x >= c->xmin) & (x <= c->xmax) & (z >= c->zmin) & (z <= c->zmax) &
-                   (u - u == 0.0) & (w - w == 0.0) & (r > 0.0) & (r - r == 0.0);
-    return !ok & (s->kind[i] != SPH_EXCLUDED);
+    const suspect_test b = suspect_bounds(s);
+    return suspect(&b, s->x[i], s->z[i], s->u[i], s->w[i], s->rho[i], s->kind[i]);
 }
 
 /* The count of particles (of all n: new ones are not sorted into the active
@@ -410,28 +427,31 @@ static void record_peak(sph_sim *s, double peak, int what, double at[3])
 static long end_sweep(sph_sim *s, double dt)
 {
     const double rho0 = s->cfg.rho0, b = s->b;
+    const suspect_test bt = suspect_bounds(s);
+    const double *restrict x = s->x, *restrict z = s->z, *restrict u = s->u;
+    const double *restrict w = s->w, *restrict rho = s->rho;
+    const int32_t *restrict kind = s->kind;
+    double *restrict p = s->p;
+    const long na = (long)s->n_active;
     double vmax2 = 0.0, fmax2 = 0.0, drho = 0.0;
-    long i, nbad = 0;
+    long i, nbad;
+    int nb = 0; /* as in start_sweep */
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(max : vmax2, fmax2, drho) \
-    reduction(+ : nbad)
+#pragma omp parallel for simd schedule(static) reduction(max : vmax2, fmax2, drho) \
+    reduction(+ : nb)
 #endif
-    for (i = 0; i < (long)s->n_active; ++i) {
-        const double v2 = s->u[i] * s->u[i] + s->w[i] * s->w[i], r = s->rho[i];
-        const int bad = particle_suspect(s, (size_t)i);
-        if (v2 > vmax2)
-            vmax2 = v2;
-        if (s->kind[i] == SPH_FLUID) {
-            const double d = fabs(r / rho0 - 1.0);
-            if (v2 > fmax2)
-                fmax2 = v2;
-            if (d > drho)
-                drho = d;
-        }
-        s->p[i] = bad ? s->p[i] : sph_tait_pressure(r, rho0, b);
-        nbad += bad;
+    for (i = 0; i < na; ++i) {
+        const double v2 = u[i] * u[i] + w[i] * w[i], r = rho[i];
+        const int fluid = kind[i] == SPH_FLUID;
+        const int bad = suspect(&bt, x[i], z[i], u[i], w[i], r, kind[i]);
+        const double vf = fluid ? v2 : 0.0, d = fluid ? fabs(r / rho0 - 1.0) : 0.0;
+        vmax2 = v2 > vmax2 ? v2 : vmax2;
+        fmax2 = vf > fmax2 ? vf : fmax2;
+        drho = d > drho ? d : drho;
+        p[i] = bad ? p[i] : sph_tait_pressure(r, rho0, b);
+        nb += bad;
     }
-    nbad += count_suspects(s, s->n_active, s->n);
+    nbad = nb + count_suspects(s, s->n_active, s->n);
     if (sqrt(fmax2) / s->c0 > s->max_mach) {
         s->max_mach = sqrt(fmax2) / s->c0;
         record_peak(s, fmax2, 0, s->mach_at);
@@ -450,17 +470,24 @@ static long end_sweep(sph_sim *s, double dt)
  * built (*moved2). */
 static long start_sweep(const sph_sim *s, double *moved2)
 {
-    const int track = !s->need_rebuild;
+    const double track = s->need_rebuild ? 0.0 : 1.0;
+    const suspect_test bt = suspect_bounds(s);
+    const double *restrict x = s->x, *restrict z = s->z, *restrict u = s->u;
+    const double *restrict w = s->w, *restrict rho = s->rho;
+    const double *restrict xr = s->xref, *restrict zr = s->zref;
+    const int32_t *restrict kind = s->kind;
+    const long na = (long)s->n_active;
     double dmax = 0.0;
-    long i, nbad = 0;
+    long i;
+    int nbad = 0; /* an int count and simd: the loop vectorises (all exact) */
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(max : dmax) reduction(+ : nbad)
+#pragma omp parallel for simd schedule(static) reduction(max : dmax) reduction(+ : nbad)
 #endif
-    for (i = 0; i < (long)s->n_active; ++i) {
-        const double ddx = s->x[i] - s->xref[i], ddz = s->z[i] - s->zref[i];
-        const double d2 = track ? ddx * ddx + ddz * ddz : 0.0;
+    for (i = 0; i < na; ++i) {
+        const double ddx = x[i] - xr[i], ddz = z[i] - zr[i];
+        const double d2 = track * (ddx * ddx + ddz * ddz);
         dmax = d2 > dmax ? d2 : dmax;
-        nbad += particle_suspect(s, (size_t)i);
+        nbad += suspect(&bt, x[i], z[i], u[i], w[i], rho[i], kind[i]);
     }
     *moved2 = dmax;
     return nbad + count_suspects(s, s->n_active, s->n);
