@@ -242,57 +242,46 @@ static inline void stage_solid(sph_sim *s, long i, const sph_stage_body *sb, dou
                            &s->w[i]);
 }
 
-/* Advances boundary densities and body particles to the stage at t. */
-static void stage_solids(sph_sim *s, double dt_rho, double t, enum stage_kind how)
-{
-    sph_stage_body *sb = s->stage;
-    long i;
-    bodies_at(s, t, sb);
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (i = 0; i < (long)s->n_active; ++i)
-        if (s->kind[i] != SPH_FLUID)
-            stage_solid(s, i, sb, dt_rho, how);
-}
-
-static void save_state(sph_sim *s)
-{
-    const size_t n = s->n_active;
-    memcpy(s->x0, s->x, n * sizeof *s->x);
-    memcpy(s->z0, s->z, n * sizeof *s->z);
-    memcpy(s->u0, s->u, n * sizeof *s->u);
-    memcpy(s->w0, s->w, n * sizeof *s->w);
-    memcpy(s->rho0, s->rho, n * sizeof *s->rho);
-}
-
-/* Fluid update phi = phi0 + dt F; positions with velocity u0 + dtu F_u
- * (plus the XSPH correction). A particle that this moves into a solid (a
- * body's where it is at the stage time t) is put back (solids.h); with
- * count, it is added to wall_returns. */
-static void stage_fluid(sph_sim *s, double dt, double dtu, double t, int count)
+/* A predictor-corrector stage at time t: fluid phi = phi0 + dt F, positions
+ * with velocity u0 + dtu F_u (plus the XSPH correction), and the solids'
+ * particles (stage_solid). The predictor first saves phi^n into the *0
+ * arrays, particle by particle in the same sweep. A fluid particle that
+ * this moves into a solid (a body's where it is at t) is put back
+ * (solids.h); in the corrector it is added to wall_returns. */
+static void stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
 {
     /* local restrict pointers: through s, every store could alias the
      * handle, and the loop would reload each array pointer per particle */
     const int xsph = s->cfg.xsph;
     const int32_t *restrict kind = s->kind;
-    const double *restrict x0 = s->x0, *restrict z0 = s->z0, *restrict u0 = s->u0;
-    const double *restrict w0 = s->w0, *restrict rho0 = s->rho0;
+    double *restrict x0 = s->x0, *restrict z0 = s->z0, *restrict u0 = s->u0;
+    double *restrict w0 = s->w0, *restrict rho0 = s->rho0;
     const double *restrict dudt = s->dudt, *restrict dwdt = s->dwdt;
     const double *restrict drhodt = s->drhodt, *restrict ux = s->ux, *restrict wx = s->wx;
     double *restrict x = s->x, *restrict z = s->z, *restrict u = s->u, *restrict w = s->w;
     double *restrict rho = s->rho;
     const sph_solid *sol = s->solids;
+    const sph_stage_body *sb = s->stage;
     const size_t nsol = s->nsolids;
     long i, returns = 0;
     sph_solids_follow(s, t);
+    bodies_at(s, t, s->stage);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) reduction(+ : returns)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         double vx, vz;
-        if (kind[i] != SPH_FLUID)
+        if (predictor) {
+            x0[i] = x[i];
+            z0[i] = z[i];
+            u0[i] = u[i];
+            w0[i] = w[i];
+            rho0[i] = rho[i];
+        }
+        if (kind[i] != SPH_FLUID) {
+            stage_solid(s, i, sb, dt, STAGE_PC);
             continue;
+        }
         vx = u0[i] + dtu * dudt[i];
         vz = w0[i] + dtu * dwdt[i];
         if (xsph) {
@@ -307,7 +296,7 @@ static void stage_fluid(sph_sim *s, double dt, double dtu, double t, int count)
         if (nsol && sph_solids_near(sol, nsol, x[i], z[i]))
             returns += sph_solids_put_back(s, x0[i], z0[i], &x[i], &z[i], &u[i], &w[i]);
     }
-    if (count)
+    if (!predictor)
         s->wall_returns += returns;
 }
 
@@ -633,9 +622,7 @@ sph_status sph_sim_step(sph_sim *s)
 
     /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
     t0 = sph_wtime();
-    save_state(s);
-    stage_fluid(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 0);
-    stage_solids(s, 0.5 * dt, s->t + 0.5 * dt, STAGE_PC);
+    stage_pc(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 1);
     s->t_integrate += sph_wtime() - t0;
     st = exclude_bad(s, "after the predictor");
     if (st)
@@ -647,8 +634,7 @@ sph_status sph_sim_step(sph_sim *s)
     s->pairs_per_step += pairs;
     s->t_forces += sph_wtime() - t0;
     t0 = sph_wtime();
-    stage_fluid(s, dt, 0.5 * dt, s->t + dt, 1);
-    stage_solids(s, dt, s->t + dt, STAGE_PC);
+    stage_pc(s, dt, 0.5 * dt, s->t + dt, 0);
     finish_bodies(s, s->t + dt);
     s->t_integrate += sph_wtime() - t0;
     return end_step(s, dt);
