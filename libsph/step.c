@@ -167,8 +167,9 @@ static int particle_suspect(const sph_sim *s, size_t i)
     return suspect(&b, s->x[i], s->z[i], s->u[i], s->w[i], s->rho[i], s->kind[i]);
 }
 
-/* The count of particles (of all n: new ones are not sorted into the active
- * range yet) that left the domain or are not finite. */
+/* The count of particles from .. to-1 that left the domain or are not
+ * finite (the sweeps check all n: new ones are not sorted into the active
+ * range yet). */
 static long count_suspects(const sph_sim *s, size_t from, size_t to)
 {
     long nbad = 0;
