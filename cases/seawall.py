@@ -53,8 +53,11 @@ class Seawall(Case):
         s.solid(DIKE, name="dike")
         s.fill(x1=CREST_END)  # the lee of the dike starts dry
         # the default coefsound takes the breaking jet and its fall down the
-        # dry lee together (sound.py); at a fixed 20 the run reached Mach 0.117
-        s.physics(sps=True)
+        # dry lee together (sound.py); at a fixed 20 the run reached Mach 0.117.
+        # Density diffusion evens out the single particles that the breakers
+        # squeeze: at dx 0.008 m one reached +28.5% and 16.7 m/s without it
+        # (docs/numerics.md, "Breaking on the dike")
+        s.physics(sps=True, delta=0.1)
         for x in GAUGES:
             s.gauge(x, name=f"eta_x{x:.2f}")
         s.overtopping(CREST_END, name="crest")  # across the landward end of the crest

@@ -230,10 +230,12 @@ def test_seawall_runs_with_sps(seawall):
     # the overtopping jet runs down the dike's lee at up to ~5.2 m/s (measured
     # at coefsound 20); the default coefsound takes jet and fall together
     # (5.15 m/s: 23.5), which keeps it under the weakly compressible bound
-    # (Mach 0.054 measured)
+    # that common_files asserts (Mach 0.077 measured with the case's density
+    # diffusion, 0.054 without)
     info = common_files(out)
     assert info["speed_of_sound"]["coefsound"] == 23.5
     assert info["config"]["sps"] == 1
+    assert info["config"]["delta"] == 0.1
     m = info["metrics"]
     assert 0.5 * 0.16 < m["WG2_height_m"] < 2.0 * 0.16
     assert abs(m["WG2_period_s"] / 2.0 - 1) < 0.05
