@@ -209,18 +209,6 @@ static sph_status exclude_found(sph_sim *s, const char *when)
     return sph_sim_rebuild(s);
 }
 
-/* exclude_found after a sweep of its own. */
-static sph_status exclude_bad(sph_sim *s, const char *when)
-{
-    long i, nbad = 0;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(+ : nbad)
-#endif
-    for (i = 0; i < (long)s->n; ++i)
-        nbad += particle_suspect(s, (size_t)i);
-    return nbad ? exclude_found(s, when) : SPH_OK;
-}
-
 /* Advances one boundary particle's density and a body particle to the
  * stage that sb holds (bodies_at). */
 static inline void stage_solid(sph_sim *s, long i, const sph_stage_body *sb, double dt_rho,
@@ -248,8 +236,10 @@ static inline void stage_solid(sph_sim *s, long i, const sph_stage_body *sb, dou
  * particles (stage_solid). The predictor first saves phi^n into the *0
  * arrays, particle by particle in the same sweep. A fluid particle that
  * this moves into a solid (a body's where it is at t) is put back
- * (solids.h); in the corrector it is added to wall_returns. */
-static void stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
+ * (solids.h); in the corrector it is added to wall_returns. Returns the
+ * count of suspect particles after the stage (the corrector's is end_sweep's
+ * to count). */
+static long stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
 {
     /* local restrict pointers: through s, every store could alias the
      * handle, and the loop would reload each array pointer per particle */
@@ -264,11 +254,12 @@ static void stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
     const sph_solid *sol = s->solids;
     const sph_stage_body *sb = s->stage;
     const size_t nsol = s->nsolids;
-    long i, returns = 0;
+    const suspect_test bt = suspect_bounds(s);
+    long i, returns = 0, nbad = 0;
     sph_solids_follow(s, t);
     bodies_at(s, t, s->stage);
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(+ : returns)
+#pragma omp parallel for schedule(static) reduction(+ : returns, nbad)
 #endif
     for (i = 0; i < (long)s->n_active; ++i) {
         double vx, vz;
@@ -281,6 +272,7 @@ static void stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
         }
         if (kind[i] != SPH_FLUID) {
             stage_solid(s, i, sb, dt, STAGE_PC);
+            nbad += predictor && suspect(&bt, x[i], z[i], u[i], w[i], rho[i], kind[i]);
             continue;
         }
         vx = u0[i] + dtu * dudt[i];
@@ -296,9 +288,11 @@ static void stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
         rho[i] = rho0[i] + dt * drhodt[i];
         if (nsol && sph_solids_near(sol, nsol, x[i], z[i]))
             returns += sph_solids_put_back(s, x0[i], z0[i], &x[i], &z[i], &u[i], &w[i]);
+        nbad += predictor && suspect(&bt, x[i], z[i], u[i], w[i], rho[i], kind[i]);
     }
     if (!predictor)
         s->wall_returns += returns;
+    return predictor ? nbad + count_suspects(s, s->n_active, s->n) : 0;
 }
 
 /* Verlet's fluid update, in place of the paper's predictor-corrector:
@@ -613,6 +607,7 @@ sph_status sph_sim_step(sph_sim *s)
         return sph_fail(NULL, SPH_EINVAL, "sph_sim_step: sim must not be NULL");
     sph_status st;
     double dt = 0.0, t0, pairs;
+    long nbad;
     st = begin_step(s, &dt);
     if (st)
         return st;
@@ -623,11 +618,13 @@ sph_status sph_sim_step(sph_sim *s)
 
     /* predictor: phi^(n+1/2) = phi^n + dt/2 F(phi^n) */
     t0 = sph_wtime();
-    stage_pc(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 1);
+    nbad = stage_pc(s, 0.5 * dt, 0.0, s->t + 0.5 * dt, 1);
     s->t_integrate += sph_wtime() - t0;
-    st = exclude_bad(s, "after the predictor");
-    if (st)
-        return st;
+    if (nbad) {
+        st = exclude_found(s, "after the predictor");
+        if (st)
+            return st;
+    }
 
     /* corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt F(phi^(n+1/2)) */
     t0 = sph_wtime();

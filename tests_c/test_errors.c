@@ -216,6 +216,36 @@ Test(errors, escaping_particle_is_excluded)
     sph_sim_free(sim);
 }
 
+/* The predictor's half step can carry a particle out: its sweep must catch
+ * it before the corrector's forces read it. */
+Test(errors, particle_leaving_in_the_predictor_is_excluded_there)
+{
+    sph_config cfg = sph_config_default();
+    sph_sim *sim;
+    sph_particles v;
+    sph_stats s;
+    size_t i;
+    cfg.dx = 0.02;
+    cfg.dt_mode = SPH_DT_FIXED;
+    cfg.dt = 1e-4; /* a tenth of the limit: the step is accepted */
+    sim = make_tank(&cfg, 0.6, 0.3, 0.5);
+    cr_assert_not_null(sim, "%s", sph_last_error());
+    sph_sim_particles(sim, &v);
+    for (i = 0; i < v.n; ++i)
+        if (v.kind[i] == SPH_FLUID && v.z[i] > 0.28) {
+            /* 2 mm under the domain's top; half a step at 100 m/s is 5 mm */
+            v.z[i] = cfg.zmax - 0.002;
+            v.w[i] = 100.0;
+            break;
+        }
+    cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
+    sph_sim_stats(sim, &s);
+    cr_assert(s.excluded_domain == 1, "one left the domain (%zu)", s.excluded_domain);
+    cr_assert(strstr(sph_sim_exclusion_report(sim), "after the predictor") != NULL, "%s",
+              sph_sim_exclusion_report(sim));
+    sph_sim_free(sim);
+}
+
 Test(errors, fixed_dt_above_limit_is_refused_and_state_kept)
 {
     sph_config cfg = sph_config_default();
