@@ -191,28 +191,43 @@ Test(errors, nan_injection_is_excluded_not_spread, .timeout = 60 * TEST_TIMEOUT_
     sph_sim_free(sim);
 }
 
+/* A 0.6 m x 0.3 m tank at dx 0.02 m and one fluid particle of its surface
+ * (*i in *v), for the tests that throw it out. */
+static sph_sim *tank_and_surface_particle(sph_config *cfg, sph_particles *v, size_t *i)
+{
+    sph_sim *sim;
+    cfg->dx = 0.02;
+    sim = make_tank(cfg, 0.6, 0.3, 0.5);
+    cr_assert_not_null(sim, "%s", sph_last_error());
+    sph_sim_particles(sim, v);
+    for (*i = 0; *i < v->n; ++*i)
+        if (v->kind[*i] == SPH_FLUID && v->z[*i] > 0.28 && v->x[*i] > 0.3)
+            return sim;
+    cr_assert_fail("no surface particle");
+    return NULL;
+}
+
+/* One particle left the domain, and the report says so with phrase. */
+static void assert_one_left(sph_sim *sim, const char *phrase)
+{
+    sph_stats s;
+    sph_sim_stats(sim, &s);
+    cr_assert(s.excluded_domain == 1, "one left the domain (%zu)", s.excluded_domain);
+    cr_assert(strstr(sph_sim_exclusion_report(sim), phrase) != NULL, "%s",
+              sph_sim_exclusion_report(sim));
+}
+
 Test(errors, escaping_particle_is_excluded)
 {
     sph_config cfg = sph_config_default();
-    sph_sim *sim;
     sph_particles v;
-    sph_stats s;
     size_t i;
-    cfg.dx = 0.02;
+    sph_sim *sim;
     cfg.dt_mode = SPH_DT_CFL;
-    sim = make_tank(&cfg, 0.6, 0.3, 0.5);
-    cr_assert_not_null(sim, "%s", sph_last_error());
-    sph_sim_particles(sim, &v);
-    for (i = 0; i < v.n; ++i)
-        if (v.kind[i] == SPH_FLUID && v.z[i] > 0.28 && v.x[i] > 0.3) {
-            v.w[i] = 40.0; /* thrown upwards out of the domain */
-            break;
-        }
+    sim = tank_and_surface_particle(&cfg, &v, &i);
+    v.w[i] = 40.0; /* thrown upwards out of the domain */
     cr_assert(sph_sim_run(sim, 1e9, 60, NULL) == SPH_OK, "%s", sph_sim_last_error(sim));
-    sph_sim_stats(sim, &s);
-    cr_assert(s.excluded_domain == 1, "one left the domain (%zu)", s.excluded_domain);
-    cr_assert(strstr(sph_sim_exclusion_report(sim), "left the domain") != NULL, "%s",
-              sph_sim_exclusion_report(sim));
+    assert_one_left(sim, "left the domain");
     sph_sim_free(sim);
 }
 
@@ -221,28 +236,17 @@ Test(errors, escaping_particle_is_excluded)
 Test(errors, particle_leaving_in_the_predictor_is_excluded_there)
 {
     sph_config cfg = sph_config_default();
-    sph_sim *sim;
     sph_particles v;
-    sph_stats s;
     size_t i;
-    cfg.dx = 0.02;
+    sph_sim *sim;
     cfg.dt_mode = SPH_DT_FIXED;
     cfg.dt = 1e-4; /* a tenth of the limit: the step is accepted */
-    sim = make_tank(&cfg, 0.6, 0.3, 0.5);
-    cr_assert_not_null(sim, "%s", sph_last_error());
-    sph_sim_particles(sim, &v);
-    for (i = 0; i < v.n; ++i)
-        if (v.kind[i] == SPH_FLUID && v.z[i] > 0.28) {
-            /* 2 mm under the domain's top; half a step at 100 m/s is 5 mm */
-            v.z[i] = cfg.zmax - 0.002;
-            v.w[i] = 100.0;
-            break;
-        }
+    sim = tank_and_surface_particle(&cfg, &v, &i);
+    /* 2 mm under the domain's top; half a step at 100 m/s is 5 mm */
+    v.z[i] = cfg.zmax - 0.002;
+    v.w[i] = 100.0;
     cr_assert(sph_sim_step(sim) == SPH_OK, "%s", sph_sim_last_error(sim));
-    sph_sim_stats(sim, &s);
-    cr_assert(s.excluded_domain == 1, "one left the domain (%zu)", s.excluded_domain);
-    cr_assert(strstr(sph_sim_exclusion_report(sim), "after the predictor") != NULL, "%s",
-              sph_sim_exclusion_report(sim));
+    assert_one_left(sim, "after the predictor");
     sph_sim_free(sim);
 }
 
