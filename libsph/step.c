@@ -272,22 +272,21 @@ static long stage_pc(sph_sim *s, double dt, double dtu, double t, int predictor)
         }
         if (kind[i] != SPH_FLUID) {
             stage_solid(s, i, sb, dt, STAGE_PC);
-            nbad += predictor && suspect(&bt, x[i], z[i], u[i], w[i], rho[i], kind[i]);
-            continue;
+        } else {
+            vx = u0[i] + dtu * dudt[i];
+            vz = w0[i] + dtu * dwdt[i];
+            if (xsph) {
+                vx += ux[i];
+                vz += wx[i];
+            }
+            x[i] = x0[i] + dt * vx;
+            z[i] = z0[i] + dt * vz;
+            u[i] = u0[i] + dt * dudt[i];
+            w[i] = w0[i] + dt * dwdt[i];
+            rho[i] = rho0[i] + dt * drhodt[i];
+            if (nsol && sph_solids_near(sol, nsol, x[i], z[i]))
+                returns += sph_solids_put_back(s, x0[i], z0[i], &x[i], &z[i], &u[i], &w[i]);
         }
-        vx = u0[i] + dtu * dudt[i];
-        vz = w0[i] + dtu * dwdt[i];
-        if (xsph) {
-            vx += ux[i];
-            vz += wx[i];
-        }
-        x[i] = x0[i] + dt * vx;
-        z[i] = z0[i] + dt * vz;
-        u[i] = u0[i] + dt * dudt[i];
-        w[i] = w0[i] + dt * dwdt[i];
-        rho[i] = rho0[i] + dt * drhodt[i];
-        if (nsol && sph_solids_near(sol, nsol, x[i], z[i]))
-            returns += sph_solids_put_back(s, x0[i], z0[i], &x[i], &z[i], &u[i], &w[i]);
         nbad += predictor && suspect(&bt, x[i], z[i], u[i], w[i], rho[i], kind[i]);
     }
     if (!predictor)
