@@ -227,13 +227,12 @@ def seawall(tmp_path_factory):
 
 def test_seawall_runs_with_sps(seawall):
     out, res = seawall
-    # the overtopping jet runs down the dike's lee at up to ~5.2 m/s (measured
-    # at coefsound 20); the default coefsound takes jet and fall together
-    # (5.15 m/s: 23.5), which keeps it under the weakly compressible bound
-    # that common_files asserts (Mach 0.077 measured with the case's density
-    # diffusion, 0.054 without)
+    # the breakers' jets land on the dike's face and throw particles off it
+    # (6.73 m/s at dx 0.008 m); the default coefsound covers 3.6 celerities
+    # (7.3 m/s: 33), which keeps the run under the weakly compressible bound
+    # that common_files asserts (Mach 0.065 measured)
     info = common_files(out)
-    assert info["speed_of_sound"]["coefsound"] == 23.5
+    assert info["speed_of_sound"]["coefsound"] == 33.0
     assert info["config"]["sps"] == 1
     assert info["config"]["delta"] == 0.1
     m = info["metrics"]
@@ -429,7 +428,10 @@ def test_overtopping_irregular_short_run_keeps_its_records(tmp_path_factory):
     info = common_files(out)
     assert info["metrics"] is None and info["metrics_error"]
     assert info["excluded"] == 0
-    # a wave breaking on the dike's slope overtops and falls 0.45 m into the
-    # basin: jet and fall together (5.24 m/s: 26.5)
-    assert info["speed_of_sound"]["coefsound"] == 26.5
-    assert "overtops" in info["speed_of_sound"]["reason"]
+    # the highest wave's jet lands on the dike's slope: 3.6 celerities of
+    # 1.74 m/s, faster than its overtopping and 0.45 m fall into the basin
+    # together (5.24 m/s)
+    sos = info["speed_of_sound"]
+    assert sos["coefsound"] == 32.0
+    assert "throws particles off" in sos["reason"]
+    assert "overtops" in sos["expected_flows"][1]["flow"]

@@ -45,11 +45,23 @@ def test_a_dam_break_gets_its_front_speed_at_mach_0_1():
     assert "falls 0.3 m" in b.sound["reason"]
 
 
-def test_a_wave_on_a_beach_gets_its_breaking_crest():
+def test_a_wave_on_a_beach_gets_what_its_jet_throws_off_the_slope():
+    # the jet lands on the face: 3.6 celerities (3.3 measured at dx 0.008 m
+    # in the seawall), above the breaking crest's 1.8
     s = flume()
     s.solid([(2.0, 0.0), (4.0, 0.6), (4.0, 0.0)], name="beach")
     b = s.build()
     assert "sloping face of solid 'beach'" in b.sound["reason"]
+    assert "throws particles off" in b.sound["reason"]
+    assert b.config["coefsound"] == pytest.approx(at_mach_0_1(3.6 * celerity()))
+
+
+def test_a_wave_over_a_submerged_crest_gets_its_breaking_crest_only():
+    # it breaks over the crest and lands on water, not on a face
+    s = flume()
+    s.solid([(2.0, 0.0), (2.2, 0.37), (2.6, 0.37), (2.8, 0.0)], name="reef")
+    b = s.build()
+    assert "submerged crest of solid 'reef'" in b.sound["reason"]
     assert b.config["coefsound"] == pytest.approx(at_mach_0_1(1.8 * celerity()))
     assert b.config["coefsound"] > 10.0
 
@@ -83,15 +95,31 @@ def test_a_dry_lee_below_the_crest_counts_the_fall_with_the_jet():
     s.solid([(1.8, 0.0), (2.4, 0.4), (2.6, 0.4), (2.8, 0.0)], name="dike")
     s.fill(x1=2.4)
     b = s.build()
-    assert "onto dry ground" in b.sound["reason"]
-    drop = float(b.sound["reason"].split("falls ")[1].split(" m")[0])
+    # the jet's landing on the dike's face is faster still; the fall is the next
+    flows = b.sound["expected_flows"]
+    assert "throws particles off" in flows[0]["flow"]
+    assert b.config["coefsound"] == at_mach_0_1(flows[0]["m_per_s"] * math.sqrt(0.4 / 0.3))
+    lee = flows[1]
+    assert "onto dry ground" in lee["flow"]
+    drop = float(lee["flow"].split("falls ")[1].split(" m")[0])
     assert drop == pytest.approx(0.3 + 0.1, abs=0.03)  # level + H - bed (ground near x1)
     omega = 2 * math.pi / 1.5
     jet = 1.8 * omega / st.waves.wave_number(omega, 0.3)
-    assert "breaking jet" in b.sound["reason"]
-    assert b.config["coefsound"] == pytest.approx(
-        math.ceil(2 * math.hypot(jet, 2 * math.sqrt(G * drop)) / (0.1 * math.sqrt(G * 0.3))) / 2,
-        abs=0.5)  # the drop is read back to 3 digits
+    assert "breaking jet" in lee["flow"]
+    assert lee["m_per_s"] == pytest.approx(math.hypot(jet, 2 * math.sqrt(G * drop)),
+                                           rel=2e-3)  # the drop is read back to 3 digits
+
+
+def test_an_initial_velocity_counts_twice_and_still_water_lists_no_other_flow():
+    s = st.Scene(dx=0.05, depth=0.4)
+    s.tank(length=2.0, height=0.8)
+    s.fill()
+    flows = s.build().sound["expected_flows"]
+    assert [f["flow"] for f in flows] == ["still water"]
+    s.initial_velocity(lambda x, z: (0.0 * x + 1.5, 0.0 * z))
+    b = s.build()
+    assert "twice the largest initial velocity, 3 m/s" in b.sound["reason"]
+    assert b.config["coefsound"] == at_mach_0_1(3.0)
 
 
 def test_a_number_is_kept_and_a_bad_value_refused():

@@ -775,8 +775,9 @@ class Scene:
             if hi <= tank["x0"] or lo >= tank["x1"]:
                 raise ValueError(f"damping zone [{zn['x_start']:g}, {zn['x_end']:g}] lies "
                                  f"outside the tank [{tank['x0']:g}, {tank['x1']:g}]")
+        flows = sound.expected_flows(self, tank, fluid, u[:len(fluid)], w[:len(fluid)])
         if self.options["coefsound"] == "auto":
-            coefsound, why = sound.choose(self, tank, fluid, u[:len(fluid)], w[:len(fluid)])
+            coefsound, why = sound.choose(self, flows)
         else:
             coefsound, why = float(self.options["coefsound"]), "set by the scene"
         top = self.bed + tank["height"]
@@ -813,7 +814,8 @@ class Scene:
         return Built(x=xs, z=zs, u=u, w=w, kind=kind, body=body, bodies=bodies,
                      measures=self.measures, solid_ids=ids, outlines=outlines,
                      body_outlines=body_outlines,
-                     sound={"coefsound": coefsound, "reason": why},
+                     sound={"coefsound": coefsound, "reason": why,
+                            "expected_flows": [{"m_per_s": v, "flow": f} for v, f in flows]},
                      paddles=self.paddles, samplers=self.samplers,
                      zones=self.zones, gauges=self.gauges, probes=self.probes, config=config,
                      level=self.level, scene=self.describe())

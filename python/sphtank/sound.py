@@ -8,7 +8,11 @@ compression 1/coefsound^2 is 1% there):
 - a paddle's wave that breaks (steeper than half the Miche limit, or meeting
   a sloping face or a submerged crest): its breaking crest, 1.8 times the
   celerity at the peak period (a plunging jet runs faster than the crest:
-  1.65 celerities measured in the overtopping_irregular case); otherwise
+  1.65 celerities measured in the overtopping_irregular case); where it
+  breaks on a sloping face, also the particles its jet throws off the face
+  where it lands, 3.6 celerities (the seawall case at dx 0.008 m: 6.75 m/s,
+  3.3 celerities, a particle on the dike's seaward slope; 2.0-2.1 at
+  0.05 and 0.025 m, whose coarser jets land less sharply); otherwise
   the orbital speed at the crest of its standing wave against a wall,
   omega H coth(kd);
 - a paddle that does not absorb in a tank closed by a wall with no damping
@@ -40,6 +44,7 @@ from .wavemaker import RegularWave
 MACH = 0.1
 MIN_COEFSOUND = 10.0
 JET = 1.8           # a breaking crest's speed, in celerities
+SPLASH = 3.6        # what a jet landing on a slope throws off it, in celerities
 STANDING_JET = 3.0  # a collapsing resonant standing wave's splashes, in celerities
 HMAX_OVER_HS = 1.86  # the highest of ~1000 Rayleigh-distributed waves
 BREAKING_DEPTH = 0.78  # a wave breaks where H exceeds 0.78 of the depth
@@ -65,19 +70,19 @@ def _omega(wave):
 
 
 def _breaks_on(solids, level, height):
-    """A face that crosses the still-water level and is not vertical (a
-    slope: the wave breaks and runs up it), or a crest submerged by less
-    than height / 0.78."""
+    """(where, slope): a face that crosses the still-water level and is not
+    vertical (a slope: the wave breaks and runs up it; slope is its solid's
+    name), or a crest submerged by less than height / 0.78 (slope None)."""
     for s in solids:
         poly = s["poly"]
         top = poly[:, 1].max()
         if top < level and height > BREAKING_DEPTH * (level - top):
-            return f"breaks over the submerged crest of solid '{s['name']}'"
+            return f"breaks over the submerged crest of solid '{s['name']}'", None
         for a, b in zip(poly, np.roll(poly, -1, axis=0)):
             lo, hi = sorted((a[1], b[1]))
             if lo < level < hi and abs(b[0] - a[0]) > 0.05 * (hi - lo):
-                return f"breaks on the sloping face of solid '{s['name']}'"
-    return None
+                return f"breaks on the sloping face of solid '{s['name']}'", s["name"]
+    return None, None
 
 
 def _ground(x, bed, solids):
@@ -126,8 +131,9 @@ def _drop(scene, tank, fluid, wave_height):
     return top - ground[k], float(columns[k]), top - ground[kl], float(columns[kl])
 
 
-def choose(scene, tank, fluid, u, w):
-    """(coefsound, reason) for the built scene."""
+def expected_flows(scene, tank, fluid, u, w):
+    """The fastest flows the built scene is expected to make, as (speed
+    [m/s], what it is), fastest first."""
     g, d = scene.g, scene.depth
     speeds = [(0.0, "still water")]
     jets = []  # breaking crests' speeds
@@ -141,12 +147,17 @@ def choose(scene, tank, fluid, u, w):
             continue
         k = p.k
         steep = h * k / (2.0 * math.pi) > 0.5 * 0.142 * math.tanh(k * d)
-        where = "is steeper than half the Miche limit" if steep else \
-            _breaks_on(scene._solids, scene.level, h)
+        where, slope = _breaks_on(scene._solids, scene.level, h)
+        if steep:
+            where = "is steeper than half the Miche limit"
         if where:
             jets.append(JET * c)
             speeds.append((JET * c, f"the {h:.3g} m wave {where}: {JET:g} x its celerity "
                                     f"{c:.3g} m/s"))
+        if slope:
+            speeds.append((SPLASH * c, f"the {h:.3g} m wave's jet lands on the sloping face of "
+                                       f"solid '{slope}' and throws particles off it at "
+                                       f"{SPLASH:g} x its celerity {c:.3g} m/s"))
         elif not p.absorbing and not scene.zones and tank["right_wall"]:
             speeds.append((STANDING_JET * c, f"the paddle does not absorb and the tank has a "
                                              f"wall and no damping zone: its standing wave "
@@ -168,11 +179,16 @@ def choose(scene, tank, fluid, u, w):
         speeds.append((v, f"a breaking jet of {jet:.3g} m/s overtops and falls {lee:.3g} m "
                           f"onto dry ground at x = {lee_at:.3g} m: sqrt(jet^2 + 4 g drop) = "
                           f"{v:.3g} m/s"))
-    if len(u):
-        v0 = 2.0 * float(np.max(np.hypot(u, w)))
+    v0 = 2.0 * float(np.max(np.hypot(u, w))) if len(u) else 0.0
+    if v0 > 0.0:
         speeds.append((v0, f"twice the largest initial velocity, {v0:.3g} m/s"))
-    v, why = max(speeds, key=lambda s: s[0])
-    need = v / (MACH * math.sqrt(g * d))
+    return sorted(speeds, key=lambda s: -s[0])
+
+
+def choose(scene, flows):
+    """(coefsound, reason) for the scene, from its expected_flows."""
+    v, why = flows[0]
+    need = v / (MACH * math.sqrt(scene.g * scene.depth))
     coefsound = max(MIN_COEFSOUND, math.ceil(2.0 * need) / 2.0)
     if coefsound == MIN_COEFSOUND:
         return coefsound, (f"{MIN_COEFSOUND:g}, the least that keeps still water's "
