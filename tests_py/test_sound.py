@@ -125,6 +125,8 @@ def test_an_initial_velocity_counts_twice_and_still_water_lists_no_other_flow():
 def test_a_number_is_kept_and_a_bad_value_refused():
     b = flume(coefsound=12.5).build()
     assert b.config["coefsound"] == 12.5 and b.sound["reason"] == "set by the scene"
+    # the flows the rule would have weighed are still reported, for comparison
+    assert "orbital speed" in b.sound["expected_flows"][0]["flow"]
     with pytest.raises(ValueError, match="coefsound 'fast' must be a number"):
         flume(coefsound="fast")
 
