@@ -73,7 +73,9 @@ def test_overtopping_counts_a_released_column(tmp_path):
     s.tank(length=1.2, height=0.5)
     s.fluid_box(0.0, 0.0, 0.3, 0.3)
     s.overtopping(0.5, name="sec")
-    s.physics(coefsound=20.0)  # the front runs at 2 m/s: Mach < 0.1
+    # the front runs at 2 sqrt(g a) = 3.4 m/s and climbs the end wall faster
+    # (Mach 0.102 at the rule's 20): 25 keeps the run below Mach 0.1
+    s.physics(coefsound=25.0)
     r = st.run(s, str(tmp_path), t_end=0.5, gauge_every=0.02, progress=False)
     vol = r.column("sec_volume")
     q = r.column("sec_q")
