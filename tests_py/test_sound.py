@@ -64,6 +64,8 @@ def test_a_wave_over_a_submerged_crest_gets_its_breaking_crest_only():
     assert "submerged crest of solid 'reef'" in b.sound["reason"]
     assert b.config["coefsound"] == pytest.approx(at_mach_0_1(1.8 * celerity()))
     assert b.config["coefsound"] > 10.0
+    # a breaking wave is counted by its jet alone, not also as a wave at a wall
+    assert not any("orbital" in f["flow"] for f in b.sound["expected_flows"])
 
 
 def test_a_paddle_that_does_not_absorb_in_a_closed_tank_gets_the_collapse():

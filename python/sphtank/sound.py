@@ -154,10 +154,10 @@ def expected_flows(scene, tank, fluid, u, w):
             jets.append(JET * c)
             speeds.append((JET * c, f"the {h:.3g} m wave {where}: {JET:g} x its celerity "
                                     f"{c:.3g} m/s"))
-        if slope:
-            speeds.append((SPLASH * c, f"the {h:.3g} m wave's jet lands on the sloping face of "
-                                       f"solid '{slope}' and throws particles off it at "
-                                       f"{SPLASH:g} x its celerity {c:.3g} m/s"))
+            if slope:
+                speeds.append((SPLASH * c, f"the {h:.3g} m wave's jet lands on the sloping "
+                                           f"face of solid '{slope}' and throws particles off "
+                                           f"it at {SPLASH:g} x its celerity {c:.3g} m/s"))
         elif not p.absorbing and not scene.zones and tank["right_wall"]:
             speeds.append((STANDING_JET * c, f"the paddle does not absorb and the tank has a "
                                              f"wall and no damping zone: its standing wave "
