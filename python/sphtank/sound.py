@@ -10,7 +10,7 @@ compression 1/coefsound^2 is 1% there):
   celerity at the peak period (a plunging jet runs faster than the crest:
   1.65 celerities measured in the overtopping_irregular case); where it
   breaks on a sloping face, also the particles its jet throws off the face
-  where it lands, 3.6 celerities (the seawall case at dx 0.008 m: 6.75 m/s,
+  where it lands, 3.6 celerities (the seawall case at dx 0.008 m: 6.73 m/s,
   3.3 celerities, a particle on the dike's seaward slope; 2.0-2.1 at
   0.05 and 0.025 m, whose coarser jets land less sharply); otherwise
   the orbital speed at the crest of its standing wave against a wall,
