@@ -35,6 +35,8 @@ X_LEE = X_CREST + 0.1    # the crest is 0.1 m wide; the section is at its landwa
 # (docs/numerics.md).
 BASIN_Z = 0.1
 LENGTH = X_LEE + 1.0
+# the basin's end wall is the tank's: at 0.85 m a splash in the basin went over its top
+HEIGHT = 1.0
 DIKE = [(X_TOE, 0.0), (X_CREST, DEPTH + RC), (X_LEE, DEPTH + RC), (X_LEE, BASIN_Z),
         (LENGTH, BASIN_Z), (LENGTH, 0.0)]
 # gauge spacing about Lp/10 and Lp/4 (Mansard & Funke's advice), Lp = 2.7 m
@@ -94,7 +96,7 @@ class OvertoppingIrregular(Case):
 
     def scene(self, dx, variant, paper):
         s = Scene(dx=dx, depth=DEPTH, name=self.name)
-        s.tank(length=LENGTH, height=DEPTH + 0.45)
+        s.tank(length=LENGTH, height=HEIGHT)
         # the paddle's mean position follows the overtopped volume: the return pump
         s.piston(wave=sea(), absorbing=True, pump_back="crest")
         s.solid(DIKE, name="dike")
