@@ -17,6 +17,9 @@ PAPER_LENGTH = 7.36  # puts the paper's node at x = 6.68 m a quarter wavelength 
 # general paddle resonant (sin kL = 0), so it grows here and beats at 7.36 m (README).
 COARSE_LENGTH = 1.5 * LAMBDA
 PERIODS = 15  # recorded after the reflection first returns to the paddle
+# The general paddle's standing wave collapses from 2.6 x 2H: at the flume
+# cases' 0.35 m of freeboard its splashes went over the end wall's top
+GENERAL_HEIGHT = DEPTH + 0.8
 
 
 def layout(length):
@@ -60,7 +63,8 @@ class AbsorbingWavemaker(Case):
         length = self._length(paper)
         s = flume(dx, DEPTH, length, WAVE, f"{self.name}/{variant}",
                   absorbing=variant != "general",
-                  gain="long_wave" if variant == "long_wave_gain" else "exact")
+                  gain="long_wave" if variant == "long_wave_gain" else "exact",
+                  height=GENERAL_HEIGHT if variant == "general" else None)
         for x in layout(s.length).values():
             s.gauge(x)
         return s

@@ -191,11 +191,10 @@ def test_general_paddle_lets_the_standing_wave_grow(tmp_path_factory):
     # troughs nearly bare the bed at the antinodes and the collapsing crests
     # throw particles at the bed. Without the solids' outlines 80 of 1100
     # went through it by the end (docs/numerics.md section 13); with them
-    # none does, and the one measured loss is a splash over the end wall's
-    # top. The bounds catch a blow-up (Mach > 1; measured 0.062 at the
-    # coefsound its resonance asks for) or a leak (a few per cent of the fluid).
-    g = absorbing_variant("general", tmp_path_factory, max_excluded=0.01, max_mach=0.6)
-    # measured +77% from the first to the last three periods; the absorbing
+    # none does, and with the end wall raised none splashes over its top
+    # either: nothing lost, Mach under 0.1 (measured 0.058)
+    g = absorbing_variant("general", tmp_path_factory)
+    # measured +75% from the first to the last three periods; the absorbing
     # paddle's test bounds its own growth by 10%
     assert g["antinode1_growth"] > 0.3
 
