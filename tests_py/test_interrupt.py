@@ -27,9 +27,12 @@ SCENES = {"regular, exact gain": lambda: paddle_scene(),
 def test_wall_limit_stops_anywhere_and_resumes_exactly(tmp_path, scene):
     paddle_scene = SCENES[scene]
     full = Runner(paddle_scene().build(), str(tmp_path / "full"), T_END, progress=False).run()
+    # a fifth of the full run's stepping time, so that it stops several times
+    # however fast the machine is
+    limit = full.info["wall_s"] / 5
     d = str(tmp_path / "cut")
     with pytest.raises(st.RunInterrupted) as e:
-        Runner(paddle_scene().build(), d, T_END, progress=False, max_wall=0.05).run()
+        Runner(paddle_scene().build(), d, T_END, progress=False, max_wall=limit).run()
     assert "wall-time limit" in str(e.value) and 0.0 < e.value.time < T_END
     # stop again and again at wall-clock (so arbitrary) points, then finish
     times = [e.value.time]
@@ -37,7 +40,7 @@ def test_wall_limit_stops_anywhere_and_resumes_exactly(tmp_path, scene):
         sim, meta = Runner.read_meta(d)
         try:
             result = Runner(paddle_scene().build(), d, T_END, progress=False,
-                            max_wall=0.05).run(resume=(sim, meta))
+                            max_wall=limit).run(resume=(sim, meta))
             break
         except st.RunInterrupted as again:
             assert again.time >= times[-1]

@@ -148,10 +148,17 @@ def test_a_resumed_run_carries_its_measures_on_exactly(tmp_path):
 
     full = st.run(scene(), str(tmp_path / "full"), t_end=0.4, gauge_every=0.02,
                   progress=False)
+    class StopHalfway(Runner):
+        # a simulated-time stop, not the wall limit: the full run can finish
+        # inside any wall limit on a fast machine
+        def _should_stop(self):
+            if self.sim.time >= 0.2 - 1e-9:
+                self._stop = "halfway"
+            return super()._should_stop()
+
     cut = str(tmp_path / "cut")
     with pytest.raises(st.RunInterrupted):
-        Runner(scene().build(), cut, 0.4, gauge_every=0.02, progress=False,
-               max_wall=0.3).run()
+        StopHalfway(scene().build(), cut, 0.4, gauge_every=0.02, progress=False).run()
     sim, meta = Runner.read_meta(cut)
     assert 0.0 < sim.time < 0.4
     r = Runner(scene().build(), cut, 0.4, gauge_every=0.02, progress=False).run(
