@@ -11,7 +11,9 @@ import argparse
 import json
 import os
 import platform
+import math
 import resource
+import statistics
 import subprocess
 import sys
 import time
@@ -162,7 +164,34 @@ def steps_for(n, quick):
     return max(2, min(400, int(4e6 / n)) // period) * period
 
 
-def markdown(results, info):
+def size_spreads(runs, sizes, threads):
+    """The cost's spread over sizes: each run divided by the geometric mean
+    of its round's sizes (the sizes of one round run a minute or so apart, so
+    the machine's slower spells divide out), the median of those ratios per
+    size over the rounds, then slowest / fastest - 1. The max / min of one
+    round's noisy values would overstate it."""
+    out = []
+    for scene in SCENES:
+        for t in threads:
+            ratios = {n: [] for n in sizes}
+            for k in range(len(runs[scene, sizes[0], t])):
+                ns = {n: runs[scene, n, t][k]["ns_per_particle_step"] for n in sizes}
+                mean = math.exp(sum(math.log(v) for v in ns.values()) / len(ns))
+                for n in sizes:
+                    ratios[n].append(ns[n] / mean)
+            med = {runs[scene, n, t][0]["particles"]: statistics.median(ratios[n])
+                   for n in sizes}
+            slow, fast = max(med, key=med.get), min(med, key=med.get)
+            out.append({"scene": scene, "threads": t, "relative": med,
+                        "spread": med[slow] / med[fast] - 1.0, "slowest": slow,
+                        "fastest": fast,
+                        "ns_by_round": {runs[scene, n, t][0]["particles"]:
+                                        [r["ns_per_particle_step"] for r in runs[scene, n, t]]
+                                        for n in sizes}})
+    return out
+
+
+def markdown(results, info, spreads):
     lines = [f"Machine: {info['cpu']}, {info['cores']} cores. Output off. "
              "ns per particle-step is wall time; the flume includes the absorbing paddle's "
              f"Python feedback every step. Each row is the median of {info['repeat']} runs "
@@ -186,6 +215,13 @@ def markdown(results, info):
                   "the binding, outside its one libsph call per step): " +
                   ", ".join(f"{r['scene']} {r['particles']} particles / {r['threads']} thr: "
                             f"{r['python_share']:.1%}" for r in flume)]
+    lines += ["", "Cost of each size relative to its round's geometric mean over sizes, "
+              "median over rounds, and the spread (slowest / fastest - 1):", "",
+              "| scene | threads | relative cost by size | spread |", "|---|---|---|---|"]
+    for sp in spreads:
+        rel = ", ".join(f"{n}: {v:.2f}" for n, v in sp["relative"].items())
+        lines.append(f"| {sp['scene']} | {sp['threads']} | {rel} | {sp['spread']:.0%} "
+                     f"({sp['slowest']} slowest) |")
     return "\n".join(lines) + "\n"
 
 
@@ -214,6 +250,7 @@ def main(argv=None):
             out = subprocess.run(cmd, check=True, capture_output=True, text=True)
             runs[scene, n, threads].append(json.loads(out.stdout.strip().splitlines()[-1]))
         print(f"round {k + 1} of {info['repeat']} done", flush=True)
+    spreads = size_spreads(runs, sizes, args.threads)
     results = []
     for row in rows:
         r = sorted(runs[row], key=lambda r: r["ns_per_particle_step"])[len(runs[row]) // 2]
@@ -224,11 +261,11 @@ def main(argv=None):
     if not args.quick:
         os.makedirs(RESULTS, exist_ok=True)
         with open(os.path.join(RESULTS, "bench.json"), "w") as fh:
-            json.dump({"machine": info, "results": results}, fh, indent=2)
+            json.dump({"machine": info, "results": results, "spreads": spreads}, fh, indent=2)
         with open(os.path.join(RESULTS, "bench.md"), "w") as fh:
-            fh.write(markdown(results, info))
+            fh.write(markdown(results, info, spreads))
     else:
-        print(markdown(results, info))
+        print(markdown(results, info, spreads))
     return 0
 
 

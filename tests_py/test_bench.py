@@ -67,3 +67,20 @@ def test_accuracy_table_picks_the_cheapest_and_flags_blow_ups():
     # "coarse" misses 5% at 3 L and "broken" has no error, so neither is picked
     assert "below 5% at one and at three wavelengths: **slow** (10 s)" in t
     assert "below 2% at one and at three wavelengths: **best** (20 s)" in t
+
+
+def test_size_spread_divides_out_the_machines_spells():
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import bench
+
+    def run(ns, n):
+        return {"ns_per_particle_step": ns, "particles": n}
+    # round 2 is a slow spell for the whole machine and round 3 has one noisy
+    # run; size 7 costs 10% more than size 5 in the other rounds
+    ns = {5: [100.0, 300.0, 100.0], 7: [110.0, 330.0, 200.0]}
+    runs = {(s, n, 1): [run(v, n) for v in ns[n]] for s in bench.SCENES for n in ns}
+    sp = bench.size_spreads(runs, (5, 7), (1,))
+    assert [r["scene"] for r in sp] == list(bench.SCENES)
+    assert sp[0]["slowest"] == 7 and sp[0]["fastest"] == 5
+    assert sp[0]["spread"] == pytest.approx(0.1)
+    assert sp[0]["ns_by_round"][7] == [110.0, 330.0, 200.0]
