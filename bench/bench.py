@@ -9,9 +9,9 @@ Each measurement runs in its own process so that peak memory is its own.
 Results: bench/results/bench.json and bench/results/bench.md."""
 import argparse
 import json
+import math
 import os
 import platform
-import math
 import resource
 import statistics
 import subprocess
@@ -173,21 +173,19 @@ def size_spreads(runs, sizes, threads):
     out = []
     for scene in SCENES:
         for t in threads:
-            ratios = {n: [] for n in sizes}
+            # by the particle count each size actually built
+            ns = {runs[scene, n, t][0]["particles"]:
+                  [r["ns_per_particle_step"] for r in runs[scene, n, t]] for n in sizes}
+            ratios = {p: [] for p in ns}
             for k in range(len(runs[scene, sizes[0], t])):
-                ns = {n: runs[scene, n, t][k]["ns_per_particle_step"] for n in sizes}
-                mean = math.exp(sum(math.log(v) for v in ns.values()) / len(ns))
-                for n in sizes:
-                    ratios[n].append(ns[n] / mean)
-            med = {runs[scene, n, t][0]["particles"]: statistics.median(ratios[n])
-                   for n in sizes}
+                mean = math.exp(sum(math.log(v[k]) for v in ns.values()) / len(ns))
+                for p in ns:
+                    ratios[p].append(ns[p][k] / mean)
+            med = {p: statistics.median(r) for p, r in ratios.items()}
             slow, fast = max(med, key=med.get), min(med, key=med.get)
             out.append({"scene": scene, "threads": t, "relative": med,
                         "spread": med[slow] / med[fast] - 1.0, "slowest": slow,
-                        "fastest": fast,
-                        "ns_by_round": {runs[scene, n, t][0]["particles"]:
-                                        [r["ns_per_particle_step"] for r in runs[scene, n, t]]
-                                        for n in sizes}})
+                        "fastest": fast, "ns_by_round": ns})
     return out
 
 
